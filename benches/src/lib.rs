@@ -6,8 +6,46 @@
 //! printed. The whole-blade ladder with times, peak memory and factor fill per phase is
 //! `rotorfe convergence --levels …`.
 //!
-//! This library holds the shared fixtures.
+//! The `peer` binary runs rotorfe and CalculiX on the same exported Bo 105 blade mesh, each
+//! in its own child process, and reports sizes, wall times, peak memory, rotorfe's phases and
+//! kernel rates against the machine's GEMM and streaming rates, and the frequencies mode by
+//! mode (issue 6):
+//!
+//! ```text
+//! cargo run --release -p benches --bin peer -- --mesh coarse --element c3d8i --nmodes 20 --out PEER.md
+//! cargo run --release -p benches --bin peer -- --rates
+//! ```
+//!
+//! * [`child`] — wall time and peak RSS of a child process (GNU time or `/proc` polling);
+//! * [`calculix`] — the `.inp` deck, the ccx run and its `.dat` eigenvalue table;
+//! * [`solve`] — rotorfe's in-process solve by phase, and its kernel rates;
+//! * [`rates`] — the machine's dense GEMM and streaming-bandwidth rates;
+//! * [`peer`] — the combined report (markdown);
+//! * [`error`] — typed errors.
+//!
+//! ```
+//! use benches::calculix::parse_dat_eigenvalues;
+//! use benches::peer::relative_difference;
+//!
+//! // A ccx eigenvalue table: mode, ω², ω (rad/s), f (Hz), imaginary part.
+//! let dat = "     E I G E N V A L U E   O U T P U T\n\n MODE NO    EIGENVALUE\n\n      1   0.1083542E+05   0.1040933E+03   0.1656697E+02   0.0000000E+00\n";
+//! let rows = parse_dat_eigenvalues(dat)?;
+//! assert_eq!(rows[0].mode, 1);
+//! // ω² = 10835.42 and ω = 104.0933 rad/s agree to the table's 7 digits.
+//! assert!(relative_difference(rows[0].omega_rad_s.powi(2), rows[0].eigenvalue).abs() < 1e-6);
+//! # Ok::<(), benches::error::BenchError>(())
+//! ```
+//!
+//! This library also holds the criterion benchmarks' shared fixtures ([`block_beam`],
+//! [`assembler`]).
 #![warn(missing_docs)]
+
+pub mod calculix;
+pub mod child;
+pub mod error;
+pub mod peer;
+pub mod rates;
+pub mod solve;
 
 use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;

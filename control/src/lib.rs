@@ -52,6 +52,7 @@ pub mod response;
 pub mod riccati;
 pub mod state_space;
 pub mod sweep;
+pub mod tracking;
 pub mod uniform_blade;
 
 pub use error::{ControlError, Result};

@@ -76,4 +76,30 @@ pub enum FeError {
         /// Details from the factorization.
         reason: String,
     },
+    /// An iterative solve did not reach its tolerance: its iteration budget was used up, it
+    /// stagnated or diverged, or its updates stopped being finite.
+    #[error(
+        "the iteration on `{matrix}` did not converge in {iterations} iterations ({reason}): relative change {change:e}, expected <= {tolerance:e}"
+    )]
+    NotConverged {
+        /// The matrix of the iteration.
+        matrix: &'static str,
+        /// Why it stopped.
+        reason: &'static str,
+        /// Iterations done.
+        iterations: usize,
+        /// The last relative change ‖Δu‖/‖u‖.
+        change: f64,
+        /// The tolerance asked for.
+        tolerance: f64,
+    },
+    /// The sparse LDLᵀ solver (fe-eigen) rejected a matrix for a reason other than a lack of
+    /// positive definiteness (non-finite or asymmetric values, a pattern mismatch...).
+    #[error("sparse solver on `{matrix}`: {reason}")]
+    SparseSolver {
+        /// Which matrix.
+        matrix: &'static str,
+        /// The solver's message.
+        reason: String,
+    },
 }

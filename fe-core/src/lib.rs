@@ -13,6 +13,8 @@
 //! * [`dofs`]: the [`dofs::DofMap`] (3 DOFs per node, clamped nodes eliminated).
 //! * [`assembly`]: one precomputed full-symmetric CSC pattern, rayon-parallel element
 //!   matrices scattered deterministically (bit-identical for any thread count).
+//! * [`prestress`]: the stress-stiffened prestress (K + K_σ(u) − Ω² M_Ω) u = f by modified
+//!   Newton iteration with a frozen METIS-ordered LDLᵀ factor (fe-eigen).
 //! * [`rotating`]: centrifugal load, spin softening M_Ω, static prestress, stresses, stress
 //!   stiffness K_σ, Coriolis G and K_Ω = K + K_σ − Ω² M_Ω.
 //!
@@ -53,6 +55,7 @@ pub mod element;
 pub mod error;
 pub mod hex8;
 pub mod material;
+pub mod prestress;
 pub mod rotating;
 
 pub use assembly::Assembler;
@@ -60,4 +63,5 @@ pub use dofs::DofMap;
 pub use element::{ElementKind, HourglassControl, MassKind};
 pub use error::FeError;
 pub use material::{Isotropic, Material, Orthotropic};
+pub use prestress::PrestressOptions;
 pub use rotating::{RotatingState, SpinAxis};

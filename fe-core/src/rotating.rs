@@ -291,8 +291,7 @@ fn apply_llt(llt: &faer::sparse::linalg::solvers::Llt<usize, f64>, b: &[f64]) ->
     (0..b.len()).map(|i| x[(i, 0)]).collect()
 }
 
-/// Relative change ‖Δu‖/‖u‖ at which the stress-stiffened prestress iteration stops.
-pub const PRESTRESS_TOLERANCE: f64 = 1e-7;
+pub use crate::prestress::{PRESTRESS_TOLERANCE, PrestressOptions};
 
 /// The centrifugal prestress state and the rotating matrices of one spin speed.
 #[derive(Debug, Clone)]
@@ -315,6 +314,14 @@ pub struct RotatingState {
     pub stress_stiffness: SparseColMat<usize, f64>,
     /// Spin-softening matrix M_Ω (without Ω²).
     pub spin_softening: SparseColMat<usize, f64>,
+    /// Modified Newton updates of the stress-stiffened prestress (0 for the linear prestress
+    /// of [`RotatingState::new`] and at Ω = 0).
+    pub prestress_iterations: usize,
+    /// Numeric factorizations the prestress needed (1 for the linear prestress and at Ω = 0;
+    /// K and A(u₀), plus any refactorization, for the stress-stiffened one).
+    pub prestress_factorizations: usize,
+    /// ‖Δu‖/‖u‖ of the last prestress update (0 for the linear prestress and at Ω = 0).
+    pub prestress_relative_change: f64,
 }
 
 impl RotatingState {
@@ -335,79 +342,50 @@ impl RotatingState {
         Self::finish(asm, axis, omega, u, m_omega, false)
     }
 
-    /// The centrifugal prestress with stress stiffening in the static step:
-    /// (K + K_σ(σ₀) − Ω² M_Ω) u₀ = f solved by fixed-point iteration from K u = f (the
-    /// linearized equivalent of a geometrically nonlinear static step). Needed when
-    /// K − Ω² M_Ω alone is indefinite, i.e. when Ω exceeds the lowest non-rotating in-plane
-    /// frequency (a uniform blade at λ = Ω √(m L⁴/EI) > 3.516): without the centrifugal
-    /// stiffening the in-plane direction has no static stiffness left. Converges when the
-    /// relative change of u₀ is below 1e-10 (error after 50 iterations or if a matrix is not
-    /// positive definite). The symbolic Cholesky is computed once.
+    /// The centrifugal prestress with stress stiffening in the static step,
+    /// (K + K_σ(σ₀) − Ω² M_Ω) u₀ = f with σ₀ the stresses of u₀ (the linearized equivalent
+    /// of a geometrically nonlinear static step), with the default [`PrestressOptions`]
+    /// (relative change 1e-6, at most 50 updates, METIS-ordered LDLᵀ): see
+    /// [`Self::stress_stiffened_with`].
     pub fn stress_stiffened(
         asm: &Assembler<'_>,
         stiffness: &SparseColMat<usize, f64>,
         axis: SpinAxis,
         omega: f64,
     ) -> Result<Self, FeError> {
+        Self::stress_stiffened_with(asm, stiffness, axis, omega, &PrestressOptions::default())
+    }
+
+    /// The stress-stiffened centrifugal prestress (see [`Self::stress_stiffened`]) by the
+    /// modified Newton iteration of [`crate::prestress`]: u = K⁻¹ f, then
+    /// u ← u + F⁻¹ (f − (K + K_σ(u) − Ω² M_Ω) u) with F the frozen LDLᵀ of the stiffened
+    /// matrix at the start, refactored only when the contraction is poor. Needed when
+    /// K − Ω² M_Ω alone is indefinite, i.e. when Ω exceeds the lowest non-rotating in-plane
+    /// frequency (a uniform blade at λ = Ω √(m L⁴/EI) > 3.516): without the centrifugal
+    /// stiffening the in-plane direction has no static stiffness left.
+    ///
+    /// `stiffness` is K from [`Assembler::assemble_stiffness`] of the same assembler.
+    /// Errors: bad Ω or options ([`FeError::InvalidParameter`]); K or a stiffened matrix
+    /// not positive definite ([`FeError::NotPositiveDefinite`]); no convergence within
+    /// `options.max_iterations`, or stagnation ([`FeError::NotConverged`]).
+    pub fn stress_stiffened_with(
+        asm: &Assembler<'_>,
+        stiffness: &SparseColMat<usize, f64>,
+        axis: SpinAxis,
+        omega: f64,
+        options: &PrestressOptions,
+    ) -> Result<Self, FeError> {
         check_omega(omega)?;
+        options.validate()?;
         let f = centrifugal_load(asm, &axis, omega)?;
         let m_omega = assemble_spin_softening(asm, &axis)?;
-        let symbolic =
-            faer::sparse::linalg::solvers::SymbolicLlt::try_new(stiffness.symbolic(), Side::Lower)
-                .map_err(|e| FeError::NotPositiveDefinite {
-                    matrix: "K (symbolic analysis)",
-                    reason: format!("{e:?}"),
-                })?;
-        let solve =
-            |a: &SparseColMat<usize, f64>, name: &'static str| -> Result<Vec<f64>, FeError> {
-                let llt = faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
-                    symbolic.clone(),
-                    a.as_ref(),
-                    Side::Lower,
-                )
-                .map_err(|e| FeError::NotPositiveDefinite {
-                    matrix: name,
-                    reason: format!("{e:?}"),
-                })?;
-                Ok(apply_llt(&llt, &f))
-            };
-        let mut u = solve(stiffness, "K (prestress start)")?;
-        if omega == 0.0 {
-            return Self::finish(asm, axis, omega, u, m_omega, true);
-        }
-        for _ in 0..50 {
-            let nodal = asm.dofs().expand(&u)?;
-            let stresses = element_stresses(asm, &nodal)?;
-            let k_sigma = assemble_stress_stiffness(asm, &stresses)?;
-            let a = combine(&[
-                (1.0, stiffness),
-                (1.0, &k_sigma),
-                (-omega * omega, &m_omega),
-            ])?;
-            let next = solve(
-                &a,
-                "K + K_sigma - Omega^2 M_Omega (stress-stiffened prestress)",
-            )?;
-            let du: f64 = next
-                .iter()
-                .zip(&u)
-                .map(|(a, b)| (a - b) * (a - b))
-                .sum::<f64>()
-                .sqrt();
-            let norm: f64 = next.iter().map(|a| a * a).sum::<f64>().sqrt();
-            u = next;
-            // The iteration contracts fast (1e-4 after two steps on the Bo 105 blade) down to
-            // the round-off floor of the solve, which for a blade whose non-rotating lag
-            // frequency is below Ω (K − Ω²M_Ω indefinite, only K_σ keeps it definite) sits
-            // near 1e-8 relative; 1e-7 is far below the accuracy of the linear prestress.
-            if du <= PRESTRESS_TOLERANCE * norm {
-                return Self::finish(asm, axis, omega, u, m_omega, true);
-            }
-        }
-        Err(FeError::NotPositiveDefinite {
-            matrix: "K + K_sigma - Omega^2 M_Omega (stress-stiffened prestress)",
-            reason: "fixed-point iteration did not converge in 50 iterations".into(),
-        })
+        let solution =
+            crate::prestress::solve_stress_stiffened(asm, stiffness, &m_omega, omega, &f, options)?;
+        let mut state = Self::finish(asm, axis, omega, solution.displacement, m_omega, true)?;
+        state.prestress_iterations = solution.iterations;
+        state.prestress_factorizations = solution.factorizations;
+        state.prestress_relative_change = solution.relative_change;
+        Ok(state)
     }
 
     fn finish(
@@ -437,6 +415,9 @@ impl RotatingState {
             root_reaction,
             stress_stiffness: k_sigma,
             spin_softening: m_omega,
+            prestress_iterations: 0,
+            prestress_factorizations: 1,
+            prestress_relative_change: 0.0,
         })
     }
 

@@ -7,6 +7,7 @@
 //! By Sylvester's law of inertia the number of negative pivots of D equals the number of
 //! eigenvalues of K x = λ M x below σ when M is positive definite (the Sturm-sequence count).
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -21,7 +22,7 @@ use faer::{Conj, Mat, MatMut, Par, Side, Spec};
 
 use crate::error::EigenError;
 use crate::ordering::{Ordering, inverse_permutation, metis_nested_dissection};
-use crate::pencil::{SymmetricCsc, SymmetricPencil};
+use crate::pencil::{CscPattern, SymmetricCsc, SymmetricPencil};
 
 /// Which of faer's two numeric kernels to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -112,11 +113,13 @@ pub struct PencilSymbolic {
     row_idx: Vec<usize>,
     diag_pos: Vec<usize>,
     // For every stored entry of K (resp. M) in its lower triangle, its union position;
-    // usize::MAX for upper-triangle entries.
-    k_map: Vec<usize>,
-    m_map: Vec<usize>,
-    k_pattern: (Vec<usize>, Vec<usize>),
-    m_pattern: (Vec<usize>, Vec<usize>),
+    // u32::MAX for upper-triangle entries. M's map is None when M has K's pattern (one map
+    // serves both). 32-bit positions halve the maps of large models.
+    k_map: Vec<u32>,
+    m_map: Option<Vec<u32>>,
+    // The analysed patterns, shared with the pencil (not copied).
+    k_pattern: Arc<CscPattern>,
+    m_pattern: Arc<CscPattern>,
     symbolic: SymbolicCholesky<usize>,
     // perm[new] = old; identity when faer keeps no permutation.
     perm: Vec<usize>,
@@ -136,8 +139,15 @@ fn map_into_union(
     a: &SymmetricCsc,
     col_ptr: &[usize],
     row_idx: &[usize],
-) -> Result<Vec<usize>, EigenError> {
-    let mut map = vec![usize::MAX; a.nnz()];
+) -> Result<Vec<u32>, EigenError> {
+    if row_idx.len() >= u32::MAX as usize {
+        return Err(EigenError::Factorization(format!(
+            "the lower triangle of K and M has {} entries; at most {} are supported",
+            row_idx.len(),
+            u32::MAX - 1
+        )));
+    }
+    let mut map = vec![u32::MAX; a.nnz()];
     for j in 0..a.n() {
         let urows = &row_idx[col_ptr[j]..col_ptr[j + 1]];
         let range = a.col_ptr()[j]..a.col_ptr()[j + 1];
@@ -146,7 +156,7 @@ fn map_into_union(
                 let k = urows.binary_search(&i).map_err(|_| {
                     EigenError::Factorization(format!("internal: entry ({i}, {j}) not in union"))
                 })?;
-                *slot = col_ptr[j] + k;
+                *slot = (col_ptr[j] + k) as u32;
             }
         }
     }
@@ -201,7 +211,11 @@ impl PencilSymbolic {
             col_ptr.push(row_idx.len());
         }
         let k_map = map_into_union(k, &col_ptr, &row_idx)?;
-        let m_map = map_into_union(m, &col_ptr, &row_idx)?;
+        let m_map = if Arc::ptr_eq(k.pattern(), m.pattern()) {
+            None
+        } else {
+            Some(map_into_union(m, &col_ptr, &row_idx)?)
+        };
 
         let t0 = Instant::now();
         let custom: Option<Vec<usize>> = match &options.ordering {
@@ -271,8 +285,8 @@ impl PencilSymbolic {
             diag_pos,
             k_map,
             m_map,
-            k_pattern: (k.col_ptr().to_vec(), k.row_idx().to_vec()),
-            m_pattern: (m.col_ptr().to_vec(), m.row_idx().to_vec()),
+            k_pattern: Arc::clone(k.pattern()),
+            m_pattern: Arc::clone(m.pattern()),
             symbolic,
             perm,
             stats,
@@ -303,14 +317,18 @@ impl PencilSymbolic {
     fn check_pattern(
         name: &'static str,
         a: &SymmetricCsc,
-        pattern: &(Vec<usize>, Vec<usize>),
+        pattern: &Arc<CscPattern>,
     ) -> Result<(), EigenError> {
-        if a.col_ptr() != pattern.0.as_slice() || a.row_idx() != pattern.1.as_slice() {
+        if Arc::ptr_eq(a.pattern(), pattern) {
+            return Ok(());
+        }
+        let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
+        if a.col_ptr() != cp || a.row_idx() != ri {
             let col = (0..a.n())
                 .find(|&j| {
-                    a.col_ptr().get(j + 1) != pattern.0.get(j + 1)
+                    a.col_ptr().get(j + 1) != cp.get(j + 1)
                         || a.row_idx()[a.col_ptr()[j]..a.col_ptr()[j + 1]]
-                            != pattern.1[pattern.0[j]..pattern.0[j + 1].min(pattern.1.len())]
+                            != ri[cp[j]..cp[j + 1].min(ri.len())]
                 })
                 .unwrap_or(0);
             return Err(EigenError::PatternMismatch {
@@ -349,13 +367,14 @@ impl PencilSymbolic {
         let t0 = Instant::now();
         let mut values = vec![0.0; self.row_idx.len()];
         for (p, &u) in self.k_map.iter().enumerate() {
-            if u != usize::MAX {
-                values[u] += pencil.k().values()[p];
+            if u != u32::MAX {
+                values[u as usize] += pencil.k().values()[p];
             }
         }
-        for (p, &u) in self.m_map.iter().enumerate() {
-            if u != usize::MAX {
-                values[u] -= sigma * pencil.m().values()[p];
+        let m_map = self.m_map.as_ref().unwrap_or(&self.k_map);
+        for (p, &u) in m_map.iter().enumerate() {
+            if u != u32::MAX {
+                values[u as usize] -= sigma * pencil.m().values()[p];
             }
         }
         let diag_scale = self

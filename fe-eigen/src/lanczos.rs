@@ -4,7 +4,10 @@
 //! eigenvalues θ = 1/(λ − σ) are largest for the λ nearest σ (Ericsson & Ruhe 1980; Grimes,
 //! Lewis & Simon 1994). The Krylov basis V is kept M-orthonormal with classical Gram-Schmidt
 //! applied twice ("twice is enough", Giraud et al. 2005) against ALL basis vectors, so the
-//! projected matrix H = VᵀM·Op·V is formed directly from the Gram-Schmidt coefficients. At each
+//! projected matrix H = VᵀM·Op·V is formed directly from the Gram-Schmidt coefficients; the
+//! new block is then M-orthonormalized within itself by Cholesky QR applied twice (CholQR2,
+//! Yamamoto et al. 2015) with one block product with M, falling back to column-by-column
+//! Gram-Schmidt when the block is nearly rank deficient. At each
 //! restart the Rayleigh-Ritz pairs (θ, s) of H give Ritz vectors x = Vs; the wanted ones are
 //! kept (thick restart, Wu & Simon 2000: H becomes diag(θ) plus the coupling to the residual
 //! block). Convergence is judged on the TRUE relative residual ‖Kx − λMx‖₂ / (‖K‖ ‖x‖₂) with
@@ -171,13 +174,60 @@ impl SplitMix {
     }
 }
 
+// The upper-triangular R with RᵀR = G for a small symmetric G, or None when a pivot is not
+// safely positive (relative to the diagonal of G: condition above about 1e10, beyond which
+// CholQR2 loses orthogonality).
+fn upper_cholesky(g: &Mat<f64>) -> Option<Mat<f64>> {
+    let q = g.nrows();
+    let mut r = Mat::<f64>::zeros(q, q);
+    for j in 0..q {
+        let mut d = g[(j, j)];
+        for k in 0..j {
+            d -= r[(k, j)] * r[(k, j)];
+        }
+        if !(d.is_finite() && d > 1e-10 * g[(j, j)]) {
+            return None;
+        }
+        let rjj = d.sqrt();
+        r[(j, j)] = rjj;
+        for i in j + 1..q {
+            let mut s = g[(j, i)];
+            for k in 0..j {
+                s -= r[(k, j)] * r[(k, i)];
+            }
+            r[(j, i)] = s / rjj;
+        }
+    }
+    Some(r)
+}
+
+// Inverse of a small upper-triangular matrix with a non-zero diagonal (back substitution).
+fn upper_triangular_inverse(r: &Mat<f64>) -> Mat<f64> {
+    let q = r.nrows();
+    let mut inv = Mat::<f64>::zeros(q, q);
+    for j in 0..q {
+        inv[(j, j)] = 1.0 / r[(j, j)];
+        for i in (0..j).rev() {
+            let mut s = 0.0;
+            for k in i + 1..=j {
+                s += r[(i, k)] * inv[(k, j)];
+            }
+            inv[(i, j)] = -s / r[(i, i)];
+        }
+    }
+    inv
+}
+
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 struct Krylov<'a> {
     pencil: &'a SymmetricPencil,
-    factor: &'a ShiftedFactor<'a>,
+    // The factorization at σ; released while the Sturm check factorizes at the top of the
+    // band (two factors of a large model need not fit in memory together), and made again
+    // if the check sends the iteration on.
+    factor: Option<ShiftedFactor<'a>>,
     n: usize,
     p: usize,
     ncv: usize,
@@ -210,6 +260,89 @@ impl Krylov<'_> {
         );
         matmul(x.as_mut(), Accum::Add, vs, c.as_ref(), -1.0, self.par);
         c
+    }
+
+    // Block M-orthonormalization of the columns of w (already M-orthogonal to the basis) by
+    // Cholesky QR applied twice (CholQR2, Yamamoto et al. 2015), with mw = M w: the Gram matrix
+    // G = wᵀ(Mw) = RᵀR gives Q = w R⁻¹ and M Q = (M w) R⁻¹ with no further product with M.
+    // Stores Q in V[:, dest..dest+q) and M Q in Z, and returns R (q × q, upper triangular).
+    // Returns None, storing nothing, when the block is numerically rank deficient or heavily
+    // cancelled (a column lost more than 1 - 1e-3 of its M-norm in the projections, or G is
+    // not safely positive definite); the caller then uses the column-by-column `qr_into`.
+    fn cholesky_qr_into(
+        &mut self,
+        w: &Mat<f64>,
+        mw: &Mat<f64>,
+        dest: usize,
+        before: &[f64],
+    ) -> Result<Option<Mat<f64>>, EigenError> {
+        let q = w.ncols();
+        let mut x = w.clone();
+        let mut mx = mw.clone();
+        let mut r_total = Mat::<f64>::identity(q, q);
+        for pass in 0..2 {
+            let mut g = Mat::<f64>::zeros(q, q);
+            matmul(
+                g.as_mut(),
+                Accum::Replace,
+                x.as_ref().transpose(),
+                mx.as_ref(),
+                1.0,
+                self.par,
+            );
+            for c in 0..q {
+                let d = g[(c, c)];
+                // First pass: the surviving M-norm against the norm before projection.
+                let floor = if pass == 0 { 1e-3 * before[c] } else { 0.5 };
+                if !(d.is_finite() && d > floor * floor) {
+                    return Ok(None);
+                }
+            }
+            let r = match upper_cholesky(&g) {
+                Some(r) => r,
+                None => return Ok(None),
+            };
+            let r_inv = upper_triangular_inverse(&r);
+            let mut xn = Mat::<f64>::zeros(self.n, q);
+            let mut mxn = Mat::<f64>::zeros(self.n, q);
+            matmul(
+                xn.as_mut(),
+                Accum::Replace,
+                x.as_ref(),
+                r_inv.as_ref(),
+                1.0,
+                self.par,
+            );
+            matmul(
+                mxn.as_mut(),
+                Accum::Replace,
+                mx.as_ref(),
+                r_inv.as_ref(),
+                1.0,
+                self.par,
+            );
+            x = xn;
+            mx = mxn;
+            let mut next = Mat::<f64>::zeros(q, q);
+            matmul(
+                next.as_mut(),
+                Accum::Replace,
+                r.as_ref(),
+                r_total.as_ref(),
+                1.0,
+                Par::Seq,
+            );
+            r_total = next;
+        }
+        for c in 0..q {
+            self.v
+                .col_as_slice_mut(dest + c)
+                .copy_from_slice(x.col_as_slice(c));
+            self.z
+                .col_as_slice_mut(dest + c)
+                .copy_from_slice(mx.col_as_slice(c));
+        }
+        Ok(Some(r_total))
     }
 
     // M x and the M-norms of the columns of x; a clearly negative xᵀMx proves M indefinite.
@@ -346,11 +479,13 @@ impl Krylov<'_> {
         let (a, p) = (self.a, self.p);
         let mut w = Mat::from_fn(self.n, p, |i, c| self.z[(i, a + c)]);
         let t = Instant::now();
-        self.factor.solve_in_place(w.as_mut())?;
+        self.factor
+            .as_ref()
+            .ok_or_else(|| EigenError::Factorization("no factorization at the shift".into()))?
+            .solve_in_place(w.as_mut())?;
         self.stats.solve_seconds += t.elapsed().as_secs_f64();
         self.stats.block_solves += 1;
         self.stats.solves += p;
-        let (_, before) = self.m_norms(&w)?;
         let basis = a + p;
         let mut c = self.project_out(basis, &mut w);
         let c2 = self.project_out(basis, &mut w);
@@ -359,6 +494,16 @@ impl Krylov<'_> {
                 c[(i, j)] += c2[(i, j)];
             }
         }
+        // One product with M for the whole block, after the projections (updating M W through
+        // Z = M V instead would lose accuracy to cancellation). The M-norms before projection
+        // follow by Pythagoras, V being M-orthonormal: ‖w‖²_M = ‖w − Vc‖²_M + ‖c‖².
+        let (mw, after) = self.m_norms(&w)?;
+        let before: Vec<f64> = (0..p)
+            .map(|j| {
+                let cc: f64 = (0..basis).map(|i| c[(i, j)] * c[(i, j)]).sum();
+                (after[j] * after[j] + cc).sqrt()
+            })
+            .collect();
         for j in 0..p {
             for i in 0..a {
                 self.h[(i, a + j)] = c[(i, j)];
@@ -369,7 +514,10 @@ impl Krylov<'_> {
                 self.h[(a + i, a + j)] = s;
             }
         }
-        let r = self.qr_into(w, a + p, &before)?;
+        let r = match self.cholesky_qr_into(&w, &mw, a + p, &before)? {
+            Some(r) => r,
+            None => self.qr_into(w, a + p, &before)?,
+        };
         for i in 0..p {
             for j in 0..p {
                 self.h[(a + p + i, a + j)] = r[(i, j)];
@@ -653,7 +801,7 @@ pub fn solve_pencil(
     };
     let mut kr = Krylov {
         pencil,
-        factor: &factor,
+        factor: Some(factor),
         n,
         p,
         ncv,
@@ -716,6 +864,7 @@ pub fn solve_pencil(
             let ts = Instant::now();
             let known: Vec<f64> = (0..target).map(|j| cand.values[j]).collect();
             let top = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            kr.factor = None;
             let sturm = match options.wanted {
                 Wanted::LowestAbove => check_band(
                     symbolic,
@@ -751,6 +900,9 @@ pub fn solve_pencil(
                 }
                 // room for the locked vectors, one fresh block and its successor
                 if t_idx.len() + 2 * kr.p <= kr.ncv {
+                    let t = Instant::now();
+                    kr.factor = Some(symbolic.factorize(pencil, sigma)?);
+                    kr.stats.factor_seconds += t.elapsed().as_secs_f64();
                     kr.stats.sturm_recoveries += 1;
                     kr.stats.restarts += 1;
                     target += missing;

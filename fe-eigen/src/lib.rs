@@ -58,5 +58,5 @@ pub use error::EigenError;
 pub use factor::{FactorOptions, PencilSymbolic, ShiftedFactor};
 pub use lanczos::{EigenSolution, LanczosOptions, Wanted, solve, solve_pencil};
 pub use ordering::Ordering;
-pub use pencil::SymmetricPencil;
+pub use pencil::{CscPattern, SymmetricCsc, SymmetricPencil};
 pub use sturm::SturmCheck;

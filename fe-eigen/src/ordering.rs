@@ -116,6 +116,76 @@ pub fn metis_nested_dissection(
         // A diagonal matrix: every order is fill-free (METIS does not accept an empty graph).
         return Ok((0..n).collect());
     }
+    // Supervariables: runs of consecutive columns with identical patterns (the x, y, z DOFs of
+    // one FE node) are ordered as one vertex, which gives METIS a graph with about a third of
+    // the vertices and a ninth of the edges of the DOF graph, and keeps each node's DOFs
+    // together in the ordering.
+    let (groups, group_of) = consecutive_supervariables(n, col_ptr, row_idx);
+    if groups.len() < n {
+        let g = groups.len();
+        let mut gx: Vec<i32> = Vec::with_capacity(g + 1);
+        let mut gadj: Vec<i32> = Vec::new();
+        gx.push(0);
+        let mut seen = vec![usize::MAX; g];
+        for (gi, &(first, _)) in groups.iter().enumerate() {
+            seen[gi] = gi;
+            for &i in &row_idx[col_ptr[first]..col_ptr[first + 1]] {
+                let gj = group_of[i];
+                if seen[gj] != gi {
+                    seen[gj] = gi;
+                    gadj.push(gj as i32);
+                }
+            }
+            gx.push(gadj.len() as i32);
+        }
+        let gperm = metis_node_nd(g, &mut gx, &mut gadj)?;
+        let mut perm = Vec::with_capacity(n);
+        for gi in gperm {
+            let (first, len) = groups[gi];
+            perm.extend(first..first + len);
+        }
+        inverse_permutation(&perm, n)
+            .map_err(|e| EigenError::Ordering(format!("expanded METIS order is invalid: {e}")))?;
+        return Ok(perm);
+    }
+    metis_node_nd(n, &mut xadj, &mut adjncy)
+}
+
+// Runs of consecutive columns whose row patterns are identical: (first column, length) per
+// run, and the run index of every column.
+fn consecutive_supervariables(
+    n: usize,
+    col_ptr: &[usize],
+    row_idx: &[usize],
+) -> (Vec<(usize, usize)>, Vec<usize>) {
+    let mut groups: Vec<(usize, usize)> = Vec::new();
+    let mut group_of = vec![0; n];
+    for j in 0..n {
+        let same = j > 0 && {
+            let (prev, cur) = (
+                &row_idx[col_ptr[j - 1]..col_ptr[j]],
+                &row_idx[col_ptr[j]..col_ptr[j + 1]],
+            );
+            // identical closed neighbourhoods: the patterns, both containing j - 1 and j
+            prev == cur && cur.contains(&(j - 1)) && cur.contains(&j)
+        };
+        if same {
+            if let Some(last) = groups.last_mut() {
+                last.1 += 1;
+            }
+        } else {
+            groups.push((j, 1));
+        }
+        group_of[j] = groups.len() - 1;
+    }
+    (groups, group_of)
+}
+
+// METIS_NodeND on a graph without self loops (xadj/adjncy in METIS' CSR form, n ≥ 1).
+fn metis_node_nd(n: usize, xadj: &mut [i32], adjncy: &mut [i32]) -> Result<Vec<usize>, EigenError> {
+    if adjncy.is_empty() {
+        return Ok((0..n).collect());
+    }
     let mut nvtxs = n as i32;
     let mut perm = vec![0i32; n];
     let mut iperm = vec![0i32; n];

@@ -2,23 +2,96 @@
 //! copies of both matrices, sparse products with them, and the norm estimate ‖K‖ used in the
 //! relative residual ‖Kx − λMx‖ / (‖K‖‖x‖).
 
+use std::sync::Arc;
+
 use faer::Mat;
-use faer::sparse::SparseColMatRef;
+use faer::sparse::{SparseColMat, SparseColMatRef};
 use rayon::prelude::*;
 
 use crate::error::EigenError;
+
+/// A canonical compressed-column sparsity pattern (rows sorted and unique within each
+/// column), shared between matrices that have it: K and M of one FE assembly, and the
+/// symbolic analysis that must recognise it again.
+#[derive(Debug, PartialEq, Eq)]
+pub struct CscPattern {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+}
+
+impl CscPattern {
+    /// Column pointers (n + 1).
+    pub fn col_ptr(&self) -> &[usize] {
+        &self.col_ptr
+    }
+
+    /// Row indices, sorted within each column.
+    pub fn row_idx(&self) -> &[usize] {
+        &self.row_idx
+    }
+}
 
 /// A symmetric sparse matrix in canonical compressed-column form (rows sorted within each
 /// column, duplicates summed), with BOTH triangles stored.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SymmetricCsc {
     n: usize,
-    col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
+    pattern: Arc<CscPattern>,
     values: Vec<f64>,
 }
 
 impl SymmetricCsc {
+    /// Takes ownership of `a` (no copy when it is already canonical, as an FE assembly's
+    /// matrix is; otherwise it is canonicalized as [`Self::from_faer`] does) and checks it as
+    /// [`Self::from_faer`] does. When `share` holds the same pattern, that allocation is used
+    /// and `a`'s own is freed, so that K and M of one assembly store their pattern once.
+    pub fn from_owned(
+        name: &'static str,
+        a: SparseColMat<usize, f64>,
+        n: usize,
+        share: Option<&Arc<CscPattern>>,
+    ) -> Result<Self, EigenError> {
+        let canonical = a.nrows() == n
+            && a.ncols() == n
+            && a.symbolic().col_nnz().is_none()
+            && (0..n).all(|j| {
+                a.symbolic()
+                    .row_idx_of_col_raw(j)
+                    .windows(2)
+                    .all(|w| w[0] < w[1])
+            });
+        if !canonical {
+            let mut out = Self::from_faer(name, a.as_ref(), n)?;
+            if let Some(shared) = share
+                && **shared == *out.pattern
+            {
+                out.pattern = Arc::clone(shared);
+            }
+            return Ok(out);
+        }
+        let (symbolic, values) = a.into_parts();
+        if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(EigenError::NonFinite {
+                field: format!("{name} value #{i}"),
+                value: *v,
+            });
+        }
+        let (_, _, col_ptr, _, row_idx) = symbolic.into_parts();
+        let own = CscPattern { col_ptr, row_idx };
+        let pattern = match share {
+            Some(shared) if **shared == own => Arc::clone(shared),
+            _ => Arc::new(own),
+        };
+        let out = Self { n, pattern, values };
+        out.check_symmetric(name)?;
+        Ok(out)
+    }
+
+    /// The shared pattern.
+    pub fn pattern(&self) -> &Arc<CscPattern> {
+        &self.pattern
+    }
+
     /// Copies `a` into canonical form and checks it: square of size `n`, finite, and
     /// symmetric in pattern and value (|a_ij − a_ji| ≤ 1e-12·max|a|; a missing mirror entry
     /// counts as 0). `name` ("K" or "M") is used in error messages.
@@ -86,8 +159,7 @@ impl SymmetricCsc {
         }
         let out = Self {
             n,
-            col_ptr,
-            row_idx,
+            pattern: Arc::new(CscPattern { col_ptr, row_idx }),
             values,
         };
         out.check_symmetric(name)?;
@@ -97,20 +169,53 @@ impl SymmetricCsc {
     fn check_symmetric(&self, name: &'static str) -> Result<(), EigenError> {
         let scale = self.values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let tol = 1e-12 * scale;
+        // One pass: the rows of every column are sorted, so the transposed entries (j, i) of
+        // the lower entries (i, j), i > j, are met in column i in increasing j; a cursor per
+        // column walks its upper part, and any upper entry it skips has no lower mirror.
+        let mut cursor: Vec<usize> = self.pattern.col_ptr[..self.n].to_vec();
+        let mismatch = |row: usize, col: usize, value: f64, transpose: f64| {
+            Err(EigenError::NotSymmetric {
+                matrix: name,
+                row,
+                col,
+                value,
+                transpose,
+            })
+        };
         for j in 0..self.n {
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                let i = self.row_idx[p];
+            for p in self.pattern.col_ptr[j]..self.pattern.col_ptr[j + 1] {
+                let i = self.pattern.row_idx[p];
+                if i <= j {
+                    continue;
+                }
                 let v = self.values[p];
-                let t = self.get(j, i).unwrap_or(0.0);
-                let missing = self.get(j, i).is_none() && v != 0.0;
-                if missing || (v - t).abs() > tol {
-                    return Err(EigenError::NotSymmetric {
-                        matrix: name,
-                        row: i,
-                        col: j,
-                        value: v,
-                        transpose: t,
-                    });
+                // advance column i's cursor to row j, checking the skipped upper entries
+                let end = self.pattern.col_ptr[i + 1];
+                while cursor[i] < end && self.pattern.row_idx[cursor[i]] < j {
+                    let (r, u) = (self.pattern.row_idx[cursor[i]], self.values[cursor[i]]);
+                    if u.abs() > tol {
+                        return mismatch(r, i, u, 0.0);
+                    }
+                    cursor[i] += 1;
+                }
+                let t = if cursor[i] < end && self.pattern.row_idx[cursor[i]] == j {
+                    let t = self.values[cursor[i]];
+                    cursor[i] += 1;
+                    t
+                } else {
+                    0.0
+                };
+                if (v - t).abs() > tol {
+                    return mismatch(i, j, v, t);
+                }
+            }
+        }
+        // upper entries left after the last lower mirror of each column
+        for (i, &start) in cursor.iter().enumerate() {
+            for p in start..self.pattern.col_ptr[i + 1] {
+                let r = self.pattern.row_idx[p];
+                if r < i && self.values[p].abs() > tol {
+                    return mismatch(r, i, self.values[p], 0.0);
                 }
             }
         }
@@ -122,8 +227,8 @@ impl SymmetricCsc {
         if col >= self.n {
             return None;
         }
-        let range = self.col_ptr[col]..self.col_ptr[col + 1];
-        let rows = &self.row_idx[range.clone()];
+        let range = self.pattern.col_ptr[col]..self.pattern.col_ptr[col + 1];
+        let rows = &self.pattern.row_idx[range.clone()];
         rows.binary_search(&row)
             .ok()
             .map(|k| self.values[range.start + k])
@@ -136,12 +241,12 @@ impl SymmetricCsc {
 
     /// Column pointers (length n + 1).
     pub fn col_ptr(&self) -> &[usize] {
-        &self.col_ptr
+        &self.pattern.col_ptr
     }
 
     /// Row indices, sorted within each column.
     pub fn row_idx(&self) -> &[usize] {
-        &self.row_idx
+        &self.pattern.row_idx
     }
 
     /// Stored values.
@@ -151,7 +256,7 @@ impl SymmetricCsc {
 
     /// Number of stored entries (both triangles).
     pub fn nnz(&self) -> usize {
-        self.row_idx.len()
+        self.pattern.row_idx.len()
     }
 
     /// Y = A X for a block of columns (X and Y are n × p, column-major `faer::Mat`s).
@@ -180,8 +285,56 @@ impl SymmetricCsc {
     }
 
     pub(crate) fn mul_mat_unchecked(&self, x: &Mat<f64>, y: &mut Mat<f64>) {
-        for c in 0..x.ncols() {
-            self.mul_slice_unchecked(x.col_as_slice(c), y.col_as_slice_mut(c));
+        let q = x.ncols();
+        if q == 1 {
+            self.mul_slice_unchecked(x.col_as_slice(0), y.col_as_slice_mut(0));
+            return;
+        }
+        // One pass over the matrix for all q columns: x is copied row-major so that the q
+        // entries each stored value multiplies are contiguous, and y is produced row-major.
+        let n = self.n;
+        let mut xt = vec![0.0; n * q];
+        for c in 0..q {
+            for (i, &v) in x.col_as_slice(c).iter().enumerate() {
+                xt[i * q + c] = v;
+            }
+        }
+        const CHUNK: usize = 2048;
+        let mut yt = vec![0.0; n * q];
+        yt.par_chunks_mut(CHUNK * q)
+            .enumerate()
+            .for_each(|(chunk, ys)| {
+                let base = chunk * CHUNK;
+                for (k, yi) in ys.chunks_mut(q).enumerate() {
+                    let i = base + k;
+                    let range = self.pattern.col_ptr[i]..self.pattern.col_ptr[i + 1];
+                    // four columns at a time in registers, then the rest
+                    let mut c0 = 0;
+                    while c0 + 4 <= q {
+                        let mut acc = [0.0f64; 4];
+                        for p in range.clone() {
+                            let a = self.values[p];
+                            let xj = &xt[self.pattern.row_idx[p] * q + c0..][..4];
+                            for (s, &xv) in acc.iter_mut().zip(xj) {
+                                *s += a * xv;
+                            }
+                        }
+                        yi[c0..c0 + 4].copy_from_slice(&acc);
+                        c0 += 4;
+                    }
+                    for c in c0..q {
+                        let mut s = 0.0;
+                        for p in range.clone() {
+                            s += self.values[p] * xt[self.pattern.row_idx[p] * q + c];
+                        }
+                        yi[c] = s;
+                    }
+                }
+            });
+        for c in 0..q {
+            for (i, dst) in y.col_as_slice_mut(c).iter_mut().enumerate() {
+                *dst = yt[i * q + c];
+            }
         }
     }
 
@@ -207,8 +360,8 @@ impl SymmetricCsc {
             for (k, yi) in ys.iter_mut().enumerate() {
                 let i = base + k;
                 let mut s = 0.0;
-                for p in self.col_ptr[i]..self.col_ptr[i + 1] {
-                    s += self.values[p] * x[self.row_idx[p]];
+                for p in self.pattern.col_ptr[i]..self.pattern.col_ptr[i + 1] {
+                    s += self.values[p] * x[self.pattern.row_idx[p]];
                 }
                 *yi = s;
             }
@@ -219,7 +372,7 @@ impl SymmetricCsc {
     pub fn norm_inf(&self) -> f64 {
         (0..self.n)
             .map(|j| {
-                self.values[self.col_ptr[j]..self.col_ptr[j + 1]]
+                self.values[self.pattern.col_ptr[j]..self.pattern.col_ptr[j + 1]]
                     .iter()
                     .map(|v| v.abs())
                     .sum::<f64>()
@@ -257,15 +410,51 @@ impl SymmetricPencil {
             });
         }
         let k = SymmetricCsc::from_faer("K", k, n)?;
-        let m = SymmetricCsc::from_faer("M", m, n)?;
+        let mut m = SymmetricCsc::from_faer("M", m, n)?;
+        if *m.pattern == *k.pattern {
+            m.pattern = Arc::clone(&k.pattern);
+        }
+        Ok(Self::from_parts(k, m))
+    }
+
+    /// The pencil from owned matrices, without copying them when they are canonical (see
+    /// [`SymmetricCsc::from_owned`]); M shares K's pattern when it is the same. This is the
+    /// form for large FE models: K and M of 850,000 DOFs are about 1 GB each.
+    pub fn from_matrices(
+        k: SparseColMat<usize, f64>,
+        m: SparseColMat<usize, f64>,
+    ) -> Result<Self, EigenError> {
+        let n = k.nrows();
+        if k.ncols() != n {
+            return Err(EigenError::DimensionMismatch {
+                field: "K.ncols()",
+                expected: n,
+                found: k.ncols(),
+            });
+        }
+        for (field, found) in [("M.nrows()", m.nrows()), ("M.ncols()", m.ncols())] {
+            if found != n {
+                return Err(EigenError::DimensionMismatch {
+                    field,
+                    expected: n,
+                    found,
+                });
+            }
+        }
+        let k = SymmetricCsc::from_owned("K", k, n, None)?;
+        let m = SymmetricCsc::from_owned("M", m, n, Some(k.pattern()))?;
+        Ok(Self::from_parts(k, m))
+    }
+
+    fn from_parts(k: SymmetricCsc, m: SymmetricCsc) -> Self {
         let k_norm = k.norm_inf();
         let m_norm = m.norm_inf();
-        Ok(Self {
+        Self {
             k,
             m,
             k_norm,
             m_norm,
-        })
+        }
     }
 
     /// Problem size n.
@@ -291,5 +480,95 @@ impl SymmetricPencil {
     /// ‖M‖_∞ (maximum absolute row sum).
     pub fn m_norm(&self) -> f64 {
         self.m_norm
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    fn csc(n: usize, entries: &[(usize, usize, f64)]) -> Result<SymmetricCsc, EigenError> {
+        let t: Vec<Triplet<usize, usize, f64>> = entries
+            .iter()
+            .map(|&(i, j, v)| Triplet::new(i, j, v))
+            .collect();
+        let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &t).expect("triplets");
+        SymmetricCsc::from_faer("K", a.as_ref(), n)
+    }
+
+    // The one-pass symmetry check against hand-made cases: every kind of defect is found and
+    // reported at its position, and symmetric matrices (including explicit zeros without a
+    // mirror) pass.
+    #[test]
+    fn symmetry_check_finds_every_defect() {
+        let sym = [
+            (0, 0, 4.0),
+            (1, 0, 1.0),
+            (0, 1, 1.0),
+            (2, 0, -2.0),
+            (0, 2, -2.0),
+            (2, 2, 3.0),
+            (1, 1, 5.0),
+            (3, 1, 0.5),
+            (1, 3, 0.5),
+            (3, 3, 1.0),
+        ];
+        assert!(csc(4, &sym).is_ok());
+        let mut zero_without_mirror = sym.to_vec();
+        zero_without_mirror.push((3, 2, 0.0));
+        assert!(csc(4, &zero_without_mirror).is_ok());
+
+        let mut lower_only = sym.to_vec();
+        lower_only.push((3, 0, 7.0));
+        let e = csc(4, &lower_only).unwrap_err();
+        assert!(
+            matches!(e, EigenError::NotSymmetric { row: 3, col: 0, .. }),
+            "{e:?}"
+        );
+
+        let mut upper_only = sym.to_vec();
+        upper_only.push((0, 3, 7.0));
+        let e = csc(4, &upper_only).unwrap_err();
+        assert!(
+            matches!(e, EigenError::NotSymmetric { row: 0, col: 3, .. }),
+            "{e:?}"
+        );
+
+        let mut unequal = sym.to_vec();
+        unequal[1] = (1, 0, 1.5);
+        let e = csc(4, &unequal).unwrap_err();
+        assert!(
+            matches!(e, EigenError::NotSymmetric { row: 1, col: 0, .. }),
+            "{e:?}"
+        );
+    }
+
+    // The one-pass multi-column product against one product per column (the reference).
+    #[test]
+    fn block_product_matches_column_products() {
+        let n = 5000;
+        let mut entries = Vec::new();
+        for i in 0..n {
+            entries.push((i, i, 4.0 + (i % 7) as f64));
+            for d in [1usize, 37, 411] {
+                if i + d < n {
+                    let v = ((i * 31 + d) % 13) as f64 - 6.0;
+                    entries.push((i + d, i, v));
+                    entries.push((i, i + d, v));
+                }
+            }
+        }
+        let a = csc(n, &entries).expect("symmetric");
+        let x = Mat::from_fn(n, 5, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+        let mut y = Mat::<f64>::zeros(n, 5);
+        a.mul_mat(&x, &mut y).expect("sizes");
+        for j in 0..5 {
+            let mut yj = vec![0.0; n];
+            a.mul_slice(x.col_as_slice(j), &mut yj).expect("sizes");
+            for i in 0..n {
+                assert_eq!(y[(i, j)], yj[i], "({i}, {j})");
+            }
+        }
     }
 }

@@ -18,6 +18,11 @@ fn main() -> Result<(), galerkin::GalerkinError> {
         e: -0.03,
         k_m1: 0.01,
         k_m2: 0.07,
+        // The rough estimate has no tension-centre or normal mass-centre data.
+        mass_offset_z: 0.0,
+        tension_offset_y: 0.0,
+        tension_offset_z: 0.0,
+        tension_radius_sq: 0.0,
     };
     let untwisted = Beam::uniform_station(4.61, 0.30, station)?;
     let twisted = untwisted.clone().with_twist(galerkin::Twist {

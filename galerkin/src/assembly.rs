@@ -1,4 +1,6 @@
-//! Assembly of the Galerkin mass and stiffness matrices from the weak form of eq. 21-23.
+//! Assembly of the Galerkin mass and stiffness matrices from the weak form of eq. 21-23,
+//! optionally completed with the tension-centre, trapeze and normal mass-offset terms of
+//! Hodges & Dowell (see "Terms beyond eq. 21-23" below).
 //!
 //! With w = Σ aᵢ φᵢ, v = Σ bᵢ φᵢ, θ = Σ cₖ Θₖ and every equation multiplied by its own basis
 //! function and integrated over [0, l] (eq. 32-34), integration by parts moves two derivatives
@@ -41,9 +43,64 @@
 //!
 //! With [`BendingStiffnessFrame::AsGiven`] the table's values are used as hub-frame values, as
 //! eq. 21-22 are printed. For α = 0 the two are identical.
+//!
+//! # Terms beyond eq. 21-23 ([`BeamEquations::HodgesDowell`], the default)
+//!
+//! The coefficients above are those of [`BeamEquations::PaperAsWritten`]. Eq. 21-23 are an
+//! inextensional theory with the mass centre on the chord line; a composite blade's 3D model also
+//! carries (i) the energy of the centrifugal prestress in the twist-dependent strains and
+//! (ii) a mass centre off the chord line. Both follow from the linearized kinematics of
+//! Hodges & Dowell (NASA TN D-7818, 1974), with section coordinates y (chordwise, toward the
+//! leading edge) and z (normal, flap) measured from the elastic axis (shear centre) and the hub
+//! position of a section point Y = y cos(α+θ) − z sin(α+θ), Z = y sin(α+θ) + z cos(α+θ).
+//!
+//! **Prestress (tension-centre offset and trapeze).** The axial strain of a section point is
+//!
+//! ε = u' + ½(v'² + w'²) − v'' Y − w'' Z + ½ (y² + z²) θ'².
+//!
+//! Under the centrifugal tension the section carries the steady stress σ₀ = E T/EA, and the
+//! energy ∫∫ σ₀ ε dA dx, to second order in (v, w, θ), is ½ T (v'² + w'²) (the tension terms of
+//! eq. 21-22 above) plus, from ∂Y/∂α = −Z, ∂Z/∂α = Y,
+//!
+//! U_T = ∫₀ˡ [ −T θ w'' (e_A cos α − z_A sin α) + T θ v'' (e_A sin α + z_A cos α)
+//!             + ½ T k_A² θ'² ] dx,
+//!
+//! with e_A, z_A the tension-centre offsets from the elastic axis (∫E y dA = EA e_A,
+//! ∫E z dA = EA z_A) and k_A² = ∫E (y² + z²) dA / EA. Its variation, assembled in K_Ω (every
+//! term ∝ T ∝ Ω²), is symmetric by construction:
+//!
+//! −T (e_A cos α − z_A sin α)(θ δw'' + w'' δθ) + T (e_A sin α + z_A cos α)(θ δv'' + v'' δθ)
+//! + T k_A² θ' δθ'.
+//!
+//! Relation to the eccentric-tension terms: for a uniform beam at constant α with z_A = 0,
+//! integrating the first term by parts (T(l) = 0, θ(0) = 0, T' = −Ω² m (x + e1)) gives
+//! −Ω² m e_A (x + e1) cos α θ w' + T e_A cos α θ' w', so for e_A = e it cancels the eccentric
+//! tension m e (x + e1) cos α θ w' above — a centrifugal force whose line of action passes
+//! through the tension centre does not twist the section (likewise for lag). The last term is
+//! the trapeze effect, an effective torsional stiffness GJ + T k_A².
+//!
+//! **Normal mass-centre offset.** With the mass centre at (e, z_m) its flap displacement per unit
+//! twist is ∂Z/∂α = e cos α − z_m sin α and its lag displacement −(e sin α + z_m cos α), so
+//! these lever arms replace e cos α and e sin α in the inertial coupling, the eccentric tension
+//! and the eccentric spin softening; the polar mass radius about the elastic axis becomes
+//! κ_m1² + κ_m2² + z_m² (κ_m1 is about the mass centre) and the propeller moment
+//! m cos 2α (κ_m2² − κ_m1² − z_m²) (the product-of-inertia part −sin 2α ∫ρ y z dA θ² is
+//! neglected: the section analysis does not provide ∫ρ y z dA).
+//!
+//! Neglected in both equation sets: the stress of the steady bending under the moment of the
+//! tension about the tension centre, the pretwist-rate (α' θ') strain couplings, axial inertia
+//! and Coriolis terms.
+//!
+//! Sign check against the 3D model (rotorfe `compare`, Bo 105 blade, Ω = 44.5 rad/s, medium
+//! mesh): with these terms the flap-3 MAC rises from 0.07 to 0.92, flap-2 from 0.89 to 0.99,
+//! lag-2 from 0.97 to 1.00 (and at Ω = 0 from 0.93 to 0.996, the z_m inertial coupling), and
+//! torsion 1 moves from 1.1 % below the FE frequency to 0.2 % above it. On the coarse mesh,
+//! reversing the sign of the flap tension-centre coupling drops the flap-2 / flap-3 MAC to
+//! 0.68 / 0.02 (0.99 / 0.90 with the derived sign); reversing the lag coupling drops lag-2 from
+//! 1.00 to 0.96.
 
 use crate::basis::UncoupledBasis;
-use crate::beam::Beam;
+use crate::beam::{Beam, BeamStation};
 use crate::error::{GalerkinError, Result};
 use crate::quadrature::GaussLegendre;
 use nalgebra::DMatrix;
@@ -60,6 +117,25 @@ pub enum BendingStiffnessFrame {
     AsGiven,
 }
 
+/// Which beam equations are assembled (see the module docs, "Terms beyond eq. 21-23").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BeamEquations {
+    /// The paper's eq. 21-23 as printed: the centrifugal tension acts on the bending slopes only
+    /// (T w'δw', T v'δv'), the mass centre lies on the chord line (offset e only) and the
+    /// tension-centre offset and the trapeze effect are absent. The station fields
+    /// `mass_offset_z`, `tension_offset_y`, `tension_offset_z` and `tension_radius_sq` are
+    /// ignored.
+    PaperAsWritten,
+    /// Eq. 21-23 completed with the linearized terms of Hodges & Dowell (NASA TN D-7818, 1974)
+    /// that the paper omits: the energy of the centrifugal prestress T/EA in the twist-dependent
+    /// strains (tension-centre offset couplings and the trapeze term ½ T k_A² θ'²) and the normal
+    /// mass-centre offset z_m in the inertial, eccentric-tension and spin-softening couplings.
+    /// With all four station fields zero it is identical to [`BeamEquations::PaperAsWritten`].
+    #[default]
+    HodgesDowell,
+}
+
 /// Options of the modified Galerkin solution.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -72,6 +148,10 @@ pub struct GalerkinOptions {
     pub n_torsion: usize,
     /// Frame of the bending stiffnesses under twist.
     pub stiffness_frame: BendingStiffnessFrame,
+    /// The beam equations: the paper's as printed or completed (default
+    /// [`BeamEquations::HodgesDowell`]).
+    #[serde(default)]
+    pub equations: BeamEquations,
 }
 
 impl Default for GalerkinOptions {
@@ -85,6 +165,7 @@ impl Default for GalerkinOptions {
             n_lag: 20,
             n_torsion: 20,
             stiffness_frame: BendingStiffnessFrame::default(),
+            equations: BeamEquations::default(),
         }
     }
 }
@@ -166,6 +247,60 @@ pub(crate) fn hub_bending_stiffness(
     }
 }
 
+/// The offset-dependent coefficients of the weak form at one span point (module docs): the
+/// hub-frame lever arms of the mass centre and of the tension centre about the elastic axis,
+/// rotated by the twist α.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SectionCoefficients {
+    /// e cos α − z_m sin α: the flap displacement of the mass centre per unit twist.
+    pub mass_arm_w: f64,
+    /// e sin α + z_m cos α: minus the lag displacement of the mass centre per unit twist.
+    pub mass_arm_v: f64,
+    /// κ_m² (+ z_m²): polar mass radius of gyration squared about the elastic axis, m².
+    pub polar_radius_sq: f64,
+    /// κ_m2² − κ_m1² (− z_m²): the propeller-moment radius difference, m².
+    pub propeller_radius_sq: f64,
+    /// −(T/Ω²)(e_A cos α − z_A sin α): coefficient of θ w'' (per Ω²).
+    pub tension_arm_w: f64,
+    /// (T/Ω²)(e_A sin α + z_A cos α): coefficient of θ v'' (per Ω²).
+    pub tension_arm_v: f64,
+    /// (T/Ω²) k_A²: the trapeze coefficient of θ'δθ' (per Ω²).
+    pub trapeze: f64,
+}
+
+impl SectionCoefficients {
+    /// The coefficients for station properties `p` at twist α with T/Ω² = `tension`.
+    pub(crate) fn at(p: &BeamStation, alpha: f64, tension: f64, equations: BeamEquations) -> Self {
+        let (sa, ca) = alpha.sin_cos();
+        let k1 = p.k_m1 * p.k_m1;
+        let k2 = p.k_m2 * p.k_m2;
+        match equations {
+            BeamEquations::PaperAsWritten => Self {
+                mass_arm_w: p.e * ca,
+                mass_arm_v: p.e * sa,
+                polar_radius_sq: k1 + k2,
+                propeller_radius_sq: k2 - k1,
+                tension_arm_w: 0.0,
+                tension_arm_v: 0.0,
+                trapeze: 0.0,
+            },
+            BeamEquations::HodgesDowell => {
+                let zm = p.mass_offset_z;
+                let (ea, za) = (p.tension_offset_y, p.tension_offset_z);
+                Self {
+                    mass_arm_w: p.e * ca - zm * sa,
+                    mass_arm_v: p.e * sa + zm * ca,
+                    polar_radius_sq: k1 + k2 + zm * zm,
+                    propeller_radius_sq: k2 - k1 - zm * zm,
+                    tension_arm_w: -tension * (ea * ca - za * sa),
+                    tension_arm_v: tension * (ea * sa + za * ca),
+                    trapeze: tension * p.tension_radius_sq,
+                }
+            }
+        }
+    }
+}
+
 /// The assembled Galerkin system: M ä + (K_e + Ω² K_Ω) a = 0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GalerkinSystem {
@@ -180,7 +315,8 @@ pub struct GalerkinSystem {
     /// Elastic stiffness K_e (bending and torsion).
     pub stiffness_elastic: DMatrix<f64>,
     /// Rotational stiffness per Ω², K_Ω (tension, spin softening, propeller moment, eccentric
-    /// tension); K(Ω) = K_e + Ω² K_Ω.
+    /// tension and, with [`BeamEquations::HodgesDowell`], the tension-centre and trapeze terms);
+    /// K(Ω) = K_e + Ω² K_Ω.
     pub stiffness_per_omega_sq: DMatrix<f64>,
 }
 
@@ -216,9 +352,6 @@ impl GalerkinSystem {
             }
             let p = beam.properties_at(x);
             let alpha = beam.twist_at(x);
-            let (sa, ca) = alpha.sin_cos();
-            let mass = p.mass_per_length;
-            let me = mass * p.e;
             let radius = x + beam.root_offset_m();
             let tension = beam.tension_per_omega_sq(x);
             let (dww, dvv, dwv) = hub_bending_stiffness(
@@ -228,8 +361,12 @@ impl GalerkinSystem {
                 p.ei_product,
                 alpha,
             );
-            let propeller = mass * (2.0 * alpha).cos() * (p.k_m2 * p.k_m2 - p.k_m1 * p.k_m1);
-            let mk2 = mass * p.k_m_squared();
+            let c = SectionCoefficients::at(&p, alpha, tension, options.equations);
+            let mass = p.mass_per_length;
+            let (mcw, mcv) = (mass * c.mass_arm_w, mass * c.mass_arm_v);
+            let propeller = mass * (2.0 * alpha).cos() * c.propeller_radius_sq;
+            let mk2 = mass * c.polar_radius_sq;
+            let (ta_w, ta_v, ta_t) = (c.tension_arm_w, c.tension_arm_v, c.trapeze);
             // Upper triangle (i ≤ j in global numbering); mirrored below.
             for i in 0..nf {
                 let a = fw[i];
@@ -245,8 +382,8 @@ impl GalerkinSystem {
                 }
                 for j in 0..nt {
                     let b = ft[j];
-                    m[(ow + i, ot + j)] += wq * me * ca * a[0] * b[0];
-                    kr[(ow + i, ot + j)] += wq * me * radius * ca * a[1] * b[0];
+                    m[(ow + i, ot + j)] += wq * mcw * a[0] * b[0];
+                    kr[(ow + i, ot + j)] += wq * (mcw * radius * a[1] * b[0] + ta_w * a[2] * b[0]);
                 }
             }
             for i in 0..nl {
@@ -259,9 +396,9 @@ impl GalerkinSystem {
                 }
                 for j in 0..nt {
                     let b = ft[j];
-                    m[(ov + i, ot + j)] -= wq * me * sa * a[0] * b[0];
+                    m[(ov + i, ot + j)] -= wq * mcv * a[0] * b[0];
                     kr[(ov + i, ot + j)] +=
-                        wq * (me * sa * a[0] * b[0] - me * radius * sa * a[1] * b[0]);
+                        wq * (mcv * a[0] * b[0] - mcv * radius * a[1] * b[0] + ta_v * a[2] * b[0]);
                 }
             }
             for i in 0..nt {
@@ -270,7 +407,7 @@ impl GalerkinSystem {
                     let b = ft[j];
                     m[(ot + i, ot + j)] += wq * mk2 * a[0] * b[0];
                     ke[(ot + i, ot + j)] += wq * p.gj * a[1] * b[1];
-                    kr[(ot + i, ot + j)] += wq * propeller * a[0] * b[0];
+                    kr[(ot + i, ot + j)] += wq * (propeller * a[0] * b[0] + ta_t * a[1] * b[1]);
                 }
             }
         }

@@ -31,16 +31,48 @@ pub struct BeamStation {
     pub ea: f64,
     /// Mass-centre offset from the elastic axis e, m, positive toward the leading edge.
     pub e: f64,
-    /// Mass radius of gyration κ_m1 (about the chordwise axis), m.
+    /// Mass radius of gyration κ_m1 (about the chordwise axis through the mass centre, as in
+    /// `section::properties`), m.
     pub k_m1: f64,
     /// Mass radius of gyration κ_m2 (about the axis normal to the chord), m.
     pub k_m2: f64,
+    /// Normal (flapwise) offset of the mass centre from the elastic axis z_m, m (section frame,
+    /// positive toward +z). Absent from the paper's eq. 21-23; used only by
+    /// [`crate::BeamEquations::HodgesDowell`]; default 0.
+    #[serde(default)]
+    pub mass_offset_z: f64,
+    /// Chordwise offset of the tension (modulus-weighted) centre from the elastic axis e_A, m,
+    /// positive toward the leading edge (section frame). Used only by
+    /// [`crate::BeamEquations::HodgesDowell`]; default 0.
+    #[serde(default)]
+    pub tension_offset_y: f64,
+    /// Normal (flapwise) offset of the tension centre from the elastic axis z_A, m (section
+    /// frame); default 0.
+    #[serde(default)]
+    pub tension_offset_z: f64,
+    /// Modulus-weighted polar radius of gyration squared about the elastic axis,
+    /// k_A² = ∫E(y² + z²)dA / EA (y, z from the elastic axis), m²; the coefficient of the
+    /// trapeze term T k_A² θ'². Equal to (EI_flap + EI_lag)/EA + e_A² + z_A² when the bending
+    /// stiffnesses are about the tension centre; default 0.
+    #[serde(default)]
+    pub tension_radius_sq: f64,
 }
 
 impl BeamStation {
-    /// The station at `r_m` with the beam properties of a cross-section.
+    /// The station at `r_m` with the beam properties of a cross-section. The mass-centre normal
+    /// offset is z_m = z_mc − z_sc, the tension-centre offsets are e_A = y_tc − y_sc and
+    /// z_A = z_tc − z_sc, and
+    /// k_A² = (EI_flap + EI_lag)/EA + e_A² + z_A² (parallel-axis theorem: the section's bending
+    /// stiffnesses are about the tension centre, `section::properties`).
     pub fn from_section(r_m: f64, p: &SectionProperties) -> Self {
+        let tension_offset_y = p.tension_center_y - p.shear_center_y;
+        let tension_offset_z = p.tension_center_z - p.shear_center_z;
+        let offset_sq = tension_offset_y * tension_offset_y + tension_offset_z * tension_offset_z;
         Self {
+            mass_offset_z: p.mass_center_z - p.shear_center_z,
+            tension_offset_y,
+            tension_offset_z,
+            tension_radius_sq: (p.ei_flap + p.ei_lag) / p.ea + offset_sq,
             r_m,
             mass_per_length: p.mass_per_length,
             ei_flap: p.ei_flap,
@@ -58,6 +90,20 @@ impl BeamStation {
     /// (paper eq. 23), m².
     pub fn k_m_squared(&self) -> f64 {
         self.k_m1 * self.k_m1 + self.k_m2 * self.k_m2
+    }
+
+    /// Polar mass radius of gyration squared about the elastic axis including the normal
+    /// mass-centre offset, κ_m1² + κ_m2² + z_m² (κ_m1 is about the chordwise axis through the
+    /// mass centre, κ_m2 about the normal axis through the elastic axis, as in
+    /// `section::properties`), m².
+    pub fn polar_mass_radius_sq(&self) -> f64 {
+        self.k_m_squared() + self.mass_offset_z * self.mass_offset_z
+    }
+
+    /// Squared distance of the tension centre from the elastic axis, e_A² + z_A², m².
+    pub fn tension_offset_sq(&self) -> f64 {
+        self.tension_offset_y * self.tension_offset_y
+            + self.tension_offset_z * self.tension_offset_z
     }
 
     /// Checks every field; `prefix` names the station in messages (e.g. `station[2]`).
@@ -118,6 +164,29 @@ impl BeamStation {
                 ),
             ));
         }
+        for (name, v) in [
+            ("mass_offset_z", self.mass_offset_z),
+            ("tension_offset_y", self.tension_offset_y),
+            ("tension_offset_z", self.tension_offset_z),
+        ] {
+            if !v.is_finite() {
+                return Err(invalid(
+                    format!("{prefix}.{name}"),
+                    v,
+                    "a finite offset in m",
+                ));
+            }
+        }
+        let offset_sq = self.tension_offset_sq();
+        if !(self.tension_radius_sq.is_finite() && self.tension_radius_sq >= offset_sq) {
+            return Err(invalid(
+                format!("{prefix}.tension_radius_sq"),
+                self.tension_radius_sq,
+                &format!(
+                    "a finite k_A² ≥ tension_offset_y² + tension_offset_z² = {offset_sq} m² (k_A² = ∫E(y²+z²)dA/EA about the elastic axis includes the tension-centre offset)"
+                ),
+            ));
+        }
         let k2 = self.k_m_squared();
         if self.e * self.e >= k2 {
             return Err(invalid(
@@ -145,6 +214,10 @@ impl BeamStation {
             e: f(a.e, b.e),
             k_m1: f(a.k_m1, b.k_m1),
             k_m2: f(a.k_m2, b.k_m2),
+            mass_offset_z: f(a.mass_offset_z, b.mass_offset_z),
+            tension_offset_y: f(a.tension_offset_y, b.tension_offset_y),
+            tension_offset_z: f(a.tension_offset_z, b.tension_offset_z),
+            tension_radius_sq: f(a.tension_radius_sq, b.tension_radius_sq),
         }
     }
 }
@@ -419,6 +492,10 @@ mod tests {
             e: 0.0,
             k_m1: 0.1,
             k_m2: 0.1,
+            mass_offset_z: 0.0,
+            tension_offset_y: 0.0,
+            tension_offset_z: 0.0,
+            tension_radius_sq: 0.0,
         }
     }
 
@@ -433,12 +510,12 @@ mod tests {
             e: -0.03,
             k_m1: 0.01,
             k_m2: 0.07,
-            tension_center_y: 0.0,
-            tension_center_z: 0.0,
-            mass_center_y: -0.03,
-            mass_center_z: 0.0,
-            shear_center_y: 0.0,
-            shear_center_z: 0.0,
+            tension_center_y: -0.063,
+            tension_center_z: 0.0028,
+            mass_center_y: -0.056,
+            mass_center_z: 0.0029,
+            shear_center_y: -0.026,
+            shear_center_z: 0.0042,
             e_shell: 2e10,
             g_shell: 5e9,
         }
@@ -453,6 +530,19 @@ mod tests {
         assert_eq!(u.stations()[1].r_m, 4.61);
         assert_eq!(u.stations()[0].ei_lag, 4e5);
         assert_eq!(u.stations()[0].e, -0.03);
+        // Offsets from the shear centre and k_A² = (EI_flap + EI_lag)/EA + e_A² + z_A², by hand:
+        // e_A = −0.063 + 0.026 = −0.037, z_A = 0.0028 − 0.0042 = −0.0014, z_m = −0.0013,
+        // k_A² = 4.2e5/1e8 + 0.037² + 0.0014² = 0.00557096 m². Tolerance 1e-15 (round-off).
+        let s0 = u.stations()[0];
+        assert!((s0.tension_offset_y + 0.037).abs() < 1e-15);
+        assert!((s0.tension_offset_z + 0.0014).abs() < 1e-15);
+        assert!((s0.mass_offset_z + 0.0013).abs() < 1e-15);
+        assert!((s0.tension_radius_sq - 0.00557096).abs() < 1e-15);
+        assert!(
+            (s0.polar_mass_radius_sq() - (0.01f64.powi(2) + 0.07f64.powi(2) + 0.0013f64.powi(2)))
+                .abs()
+                < 1e-15
+        );
         let t =
             Beam::from_sections(4.61, 0.3, &[(0.0, section(4.0)), (4.61, section(3.0))]).unwrap();
         assert_eq!(t.properties_at(4.61).mass_per_length, 3.0);
@@ -461,6 +551,91 @@ mod tests {
         assert!(e.to_string().contains("station[1].r_m"), "{e}");
         let e = Beam::uniform(4.61, 0.3, &section(-1.0)).unwrap_err();
         assert!(e.to_string().contains("uniform.mass_per_length"), "{e}");
+    }
+
+    // Reference: the validation rules of the offset fields (messages name field and value), and
+    // linear interpolation of the new fields (mid-span value is the mean, tolerance 1e-15).
+    #[test]
+    fn offset_fields_are_validated_and_interpolated() {
+        let ok = BeamStation {
+            tension_offset_y: 0.03,
+            tension_offset_z: 0.004,
+            tension_radius_sq: 0.003,
+            mass_offset_z: 0.002,
+            ..station(0.0, 1.0)
+        };
+        let b = Beam::new(
+            2.0,
+            0.0,
+            vec![
+                ok,
+                BeamStation {
+                    r_m: 2.0,
+                    tension_offset_y: 0.01,
+                    tension_radius_sq: 0.001,
+                    mass_offset_z: 0.0,
+                    ..ok
+                },
+            ],
+        )
+        .unwrap();
+        let mid = b.properties_at(1.0);
+        assert!((mid.tension_offset_y - 0.02).abs() < 1e-15);
+        assert!((mid.tension_radius_sq - 0.002).abs() < 1e-15);
+        assert!((mid.mass_offset_z - 0.001).abs() < 1e-15);
+        let small = BeamStation {
+            tension_radius_sq: 0.0005,
+            ..ok
+        };
+        let m = Beam::uniform_station(1.0, 0.0, small)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            m.contains("uniform.tension_radius_sq") && m.contains("0.0005"),
+            "{m}"
+        );
+        let m = Beam::uniform_station(
+            1.0,
+            0.0,
+            BeamStation {
+                tension_radius_sq: f64::NAN,
+                ..ok
+            },
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            m.contains("uniform.tension_radius_sq") && m.contains("NaN"),
+            "{m}"
+        );
+        for (name, bad) in [
+            (
+                "tension_offset_y",
+                BeamStation {
+                    tension_offset_y: f64::INFINITY,
+                    ..ok
+                },
+            ),
+            (
+                "tension_offset_z",
+                BeamStation {
+                    tension_offset_z: f64::NAN,
+                    ..ok
+                },
+            ),
+            (
+                "mass_offset_z",
+                BeamStation {
+                    mass_offset_z: f64::NEG_INFINITY,
+                    ..ok
+                },
+            ),
+        ] {
+            let m = Beam::uniform_station(1.0, 0.0, bad)
+                .unwrap_err()
+                .to_string();
+            assert!(m.contains(&format!("uniform.{name}")), "{m}");
+        }
     }
 
     // Reference: closed form T(x)/Ω² = m[(L² − x²)/2 + e1 (L − x)] for a uniform beam (eq. 24

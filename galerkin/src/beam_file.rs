@@ -17,6 +17,11 @@
 //! e = -0.03
 //! k_m1 = 0.01
 //! k_m2 = 0.07
+//! mass_offset_z = 0.0        # optional: mass centre − elastic axis, normal to the chord, m (default 0)
+//! tension_offset_y = -0.01   # optional: tension centre − elastic axis, chordwise, m (default 0)
+//! tension_offset_z = 0.0     # optional: the same, normal to the chord, m (default 0)
+//! tension_radius_sq = 0.006  # optional: k_A² = ∫E(y²+z²)dA/EA about the elastic axis, m²
+//!                            # (default 0; must be ≥ tension_offset_y² + tension_offset_z²)
 //!
 //! # ... or [[station]] rows with `r_m` (from the root, 0 to length_m) and the same fields.
 //! ```
@@ -50,6 +55,19 @@ pub struct UniformProperties {
     pub k_m1: f64,
     /// Radius of gyration κ_m2, m.
     pub k_m2: f64,
+    /// Normal mass-centre offset from the elastic axis z_m, m (default 0).
+    #[serde(default)]
+    pub mass_offset_z: f64,
+    /// Chordwise tension-centre offset from the elastic axis e_A, m (default 0).
+    #[serde(default)]
+    pub tension_offset_y: f64,
+    /// Normal tension-centre offset from the elastic axis z_A, m (default 0).
+    #[serde(default)]
+    pub tension_offset_z: f64,
+    /// Modulus-weighted polar radius of gyration squared about the elastic axis k_A², m²
+    /// (default 0).
+    #[serde(default)]
+    pub tension_radius_sq: f64,
 }
 
 /// The schema of a beam file.
@@ -102,6 +120,10 @@ impl BeamFile {
                     e: u.e,
                     k_m1: u.k_m1,
                     k_m2: u.k_m2,
+                    mass_offset_z: u.mass_offset_z,
+                    tension_offset_y: u.tension_offset_y,
+                    tension_offset_z: u.tension_offset_z,
+                    tension_radius_sq: u.tension_radius_sq,
                 },
             )?,
             (None, Some(rows)) => Beam::new(self.length_m, self.root_offset_m, rows)?,
@@ -277,6 +299,42 @@ k_m2 = 0.04
         assert!(m.contains("neither"), "{m}");
         let m = message(&TABLE.replacen("e = 0.0", "e = 0.0\nmass = 3.0", 1));
         assert!(m.contains("mass"), "{m}");
+    }
+
+    // Reference: the optional offset fields written below, read back exactly (tolerance 0);
+    // omitted they default to 0; an inconsistent k_A² is rejected naming the field.
+    #[test]
+    fn offset_fields_are_optional() {
+        let b = Beam::from_toml_str(UNIFORM).unwrap();
+        let s = b.stations()[0];
+        assert_eq!(
+            (
+                s.mass_offset_z,
+                s.tension_offset_y,
+                s.tension_offset_z,
+                s.tension_radius_sq
+            ),
+            (0.0, 0.0, 0.0, 0.0)
+        );
+        let text = UNIFORM.replace(
+            "k_m2 = 0.07",
+            "k_m2 = 0.07\nmass_offset_z = 0.001\ntension_offset_y = -0.02\ntension_offset_z = 0.003\ntension_radius_sq = 0.006",
+        );
+        let s = Beam::from_toml_str(&text).unwrap().stations()[1];
+        assert_eq!(s.mass_offset_z, 0.001);
+        assert_eq!(s.tension_offset_y, -0.02);
+        assert_eq!(s.tension_offset_z, 0.003);
+        assert_eq!(s.tension_radius_sq, 0.006);
+        let m = message(&text.replace("tension_radius_sq = 0.006", "tension_radius_sq = 0.0001"));
+        assert!(
+            m.contains("uniform.tension_radius_sq") && m.contains("0.0001"),
+            "{m}"
+        );
+        let m = message(&TABLE.replacen("e = 0.0", "e = 0.0\ntension_offset_y = nan", 1));
+        assert!(
+            m.contains("station[0].tension_offset_y") && m.contains("NaN"),
+            "{m}"
+        );
     }
 
     #[test]

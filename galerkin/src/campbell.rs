@@ -2,17 +2,17 @@
 //! speed to the next by the modal assurance criterion of its spanwise (W, V, Θ) shape rather
 //! than by its rank in frequency (so curves that cross keep their identity).
 //!
-//! The system is assembled once (K(Ω) = K_e + Ω² K_Ω) and re-solved at every speed. At each new
-//! speed the MAC ([`crate::mac`], twist weighted by the span-averaged κ_m) is computed between the
-//! tracked shapes at the previous speed and every mode at the new speed; pairs are assigned
-//! greedily in descending MAC (each mode used once).
+//! The system is assembled once (K(Ω) = K_e + Ω² K_Ω) and re-solved at every speed; the modes
+//! at each speed become a [`control::ModalModel`] with shapes on [`CAMPBELL_SPAN_POINTS`]
+//! stations, and [`control::tracking::track_by_mac`] follows them (MAC with twist weighted by
+//! the span-averaged κ_m, pairs assigned greedily in descending MAC, each mode used once).
 
 use crate::assembly::{GalerkinOptions, GalerkinSystem};
 use crate::beam::Beam;
 use crate::error::{GalerkinError, Result};
-use crate::mac::modal_assurance_criterion;
 use crate::solve::validate_rotor_speed;
-use control::{ModeKind, SpanwiseShape};
+use control::tracking::{Assignment, TrackingOptions, track_by_mac};
+use control::{DampingByKind, ModeKind};
 use serde::Serialize;
 
 /// Number of equally spaced span stations on which shapes are compared.
@@ -68,61 +68,35 @@ pub fn campbell(
             expected: format!("between 1 and {available} (the number of basis functions)"),
         });
     }
-    let l = beam.length_m();
-    let span: Vec<f64> = (0..CAMPBELL_SPAN_POINTS)
-        .map(|i| l * i as f64 / (CAMPBELL_SPAN_POINTS - 1) as f64)
-        .collect();
     let rho = (beam.stations().iter().map(|s| s.k_m_squared()).sum::<f64>()
         / beam.stations().len() as f64)
         .sqrt();
-
-    let first = system.solve(rotor_speeds_rad_s[0])?;
-    let mut counts = std::collections::HashMap::new();
-    let mut curves = Vec::with_capacity(n_modes);
-    let mut shapes: Vec<SpanwiseShape> = Vec::with_capacity(n_modes);
-    for (i, m) in first.modes.iter().take(n_modes).enumerate() {
-        let c = counts.entry(m.kind).or_insert(0usize);
-        *c += 1;
-        curves.push(CampbellCurve {
-            kind: m.kind,
-            order: *c,
-            omega_rad_s: vec![m.omega_rad_s],
-            kinds: vec![m.kind],
-            mac_with_previous: vec![1.0],
-        });
-        shapes.push(first.spanwise_shape(i, &span).unwrap_or_default());
-    }
-    for &omega in &rotor_speeds_rad_s[1..] {
-        let sol = system.solve(omega)?;
-        let new_shapes: Vec<SpanwiseShape> = (0..sol.modes.len())
-            .map(|j| sol.spanwise_shape(j, &span).unwrap_or_default())
-            .collect();
-        let mut pairs = Vec::with_capacity(n_modes * new_shapes.len());
-        for (i, old) in shapes.iter().enumerate() {
-            for (j, new) in new_shapes.iter().enumerate() {
-                pairs.push((modal_assurance_criterion(old, new, rho)?, i, j));
-            }
-        }
-        pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-        let mut old_done = vec![false; n_modes];
-        let mut new_done = vec![false; new_shapes.len()];
-        let mut assigned = vec![(0usize, 0.0); n_modes];
-        for (mac, i, j) in pairs {
-            if old_done[i] || new_done[j] {
-                continue;
-            }
-            old_done[i] = true;
-            new_done[j] = true;
-            assigned[i] = (j, mac);
-        }
-        for (i, &(j, mac)) in assigned.iter().enumerate() {
-            let m = &sol.modes[j];
-            curves[i].omega_rad_s.push(m.omega_rad_s);
-            curves[i].kinds.push(m.kind);
-            curves[i].mac_with_previous.push(mac);
-            shapes[i] = new_shapes[j].clone();
-        }
-    }
+    let damping = DampingByKind::default();
+    let steps = rotor_speeds_rad_s
+        .iter()
+        .map(|&omega| {
+            system
+                .solve(omega)?
+                .to_modal_model(&damping, CAMPBELL_SPAN_POINTS)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let options = TrackingOptions {
+        twist_length_m: rho,
+        assignment: Assignment::Greedy,
+    };
+    let tracks = track_by_mac(&steps, n_modes, &options)
+        .map_err(|e| GalerkinError::Tracking(e.to_string()))?;
+    let curves = tracks
+        .tracks
+        .into_iter()
+        .map(|t| CampbellCurve {
+            kind: t.kind,
+            order: t.order,
+            omega_rad_s: t.omega_rad_s,
+            kinds: t.kinds,
+            mac_with_previous: t.mac_with_previous,
+        })
+        .collect();
     Ok(CampbellDiagram {
         rotor_speeds_rad_s: rotor_speeds_rad_s.to_vec(),
         curves,

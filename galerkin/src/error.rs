@@ -44,6 +44,9 @@ pub enum GalerkinError {
         /// Where it failed.
         detail: String,
     },
+    /// Following modes across rotor speeds failed (`control::tracking`).
+    #[error("mode tracking failed: {0}")]
+    Tracking(String),
     /// An eigenvalue ω² is negative: the blade is statically unstable at this rotor speed.
     #[error(
         "eigenvalue {index} has omega^2 = {omega_squared} < 0 at rotor_speed_rad_s = {rotor_speed_rad_s}: the blade is statically unstable (expected omega^2 >= 0)"

@@ -10,8 +10,16 @@
 //! M ä + (K_e + Ω² K_Ω) a = 0, whose eigen-solution ([`solve()`]) gives frequencies, mode shapes
 //! normalized to unit generalized mass, kinetic-energy participation and mode kinds, and a
 //! [`control::ModalModel`] for the controller. [`campbell()`] follows modes over rotor speed by the
-//! modal assurance criterion ([`mac`]). Beams come from section properties, a spanwise table or
-//! a TOML beam file ([`beam`], [`beam_file`]).
+//! modal assurance criterion ([`control::tracking`]). Beams come from section properties, a
+//! spanwise table or a TOML beam file ([`beam`], [`beam_file`]).
+//!
+//! By default ([`BeamEquations::HodgesDowell`]) eq. 21-23 are completed with the linearized
+//! Hodges-Dowell terms the paper omits — the tension-centre offset couplings, the trapeze term
+//! T k_A² θ'² and the normal mass-centre offset z_m — which bring the Galerkin modes of the
+//! Bo 105 blade into agreement with the 3D FE model (flap-3 MAC 0.07 → 0.92); the paper's
+//! equations as printed remain available as [`BeamEquations::PaperAsWritten`] (see
+//! [`assembly`]). Beams without tension-centre data (offset fields 0) give the paper's equations
+//! either way.
 //!
 //! ```
 //! use control::{DampingByKind, ModeKind};
@@ -62,7 +70,7 @@ pub mod mac;
 pub mod quadrature;
 pub mod solve;
 
-pub use assembly::{BendingStiffnessFrame, GalerkinOptions, GalerkinSystem};
+pub use assembly::{BeamEquations, BendingStiffnessFrame, GalerkinOptions, GalerkinSystem};
 pub use beam::{Beam, BeamStation, Twist};
 pub use beam_file::BeamFile;
 pub use campbell::{CampbellCurve, CampbellDiagram, campbell};

@@ -12,7 +12,9 @@
 //! i.e. eq. 47 with the mass per length kept inside the integral (as `control::modal` states) and,
 //! for a twisted blade, the full inertial coupling of eq. 21-23 (for α = 0 it is eq. 47 exactly).
 
-use crate::assembly::{GalerkinOptions, GalerkinSystem, POINTS_PER_PANEL, span_quadrature};
+use crate::assembly::{
+    GalerkinOptions, GalerkinSystem, POINTS_PER_PANEL, SectionCoefficients, span_quadrature,
+};
 use crate::beam::Beam;
 use crate::error::{GalerkinError, Result, invalid};
 use control::{
@@ -261,7 +263,8 @@ impl GalerkinSolution {
     /// Checks eq. 47 numerically, independently of the assembled mass matrix: the mode shapes
     /// are evaluated on a quadrature twice as fine (and of a different order) as the assembly's
     /// and ∫ m [WₘWₙ + VₘVₙ + e cos α (WₘΘₙ + WₙΘₘ) − e sin α (VₘΘₙ + VₙΘₘ) + κ_m² ΘₘΘₙ] dx is
-    /// compared with δₘₙ.
+    /// compared with δₘₙ (with [`crate::BeamEquations::HodgesDowell`] the lever arms are
+    /// e cos α − z_m sin α and e sin α + z_m cos α and the polar radius κ_m² + z_m²).
     pub fn orthonormality(&self) -> Orthonormality {
         let beam = &self.system.beam;
         let (xs, ws) = span_quadrature(beam, &self.system.basis, 2, POINTS_PER_PANEL + 4);
@@ -269,10 +272,10 @@ impl GalerkinSolution {
         let mut g = DMatrix::<f64>::zeros(nm, nm);
         for (&x, &wq) in xs.iter().zip(&ws) {
             let p = beam.properties_at(x);
-            let (sa, ca) = beam.twist_at(x).sin_cos();
+            let c =
+                SectionCoefficients::at(&p, beam.twist_at(x), 0.0, self.system.options.equations);
             let vals: Vec<ShapeValues> = (0..nm).filter_map(|i| self.shape_at(i, x)).collect();
             let m = p.mass_per_length;
-            let k2 = p.k_m_squared();
             for i in 0..nm {
                 let a = vals[i];
                 for j in i..nm {
@@ -281,9 +284,9 @@ impl GalerkinSolution {
                         * m
                         * (a.flap * b.flap
                             + a.lag * b.lag
-                            + p.e * ca * (a.flap * b.torsion + b.flap * a.torsion)
-                            - p.e * sa * (a.lag * b.torsion + b.lag * a.torsion)
-                            + k2 * a.torsion * b.torsion);
+                            + c.mass_arm_w * (a.flap * b.torsion + b.flap * a.torsion)
+                            - c.mass_arm_v * (a.lag * b.torsion + b.lag * a.torsion)
+                            + c.polar_radius_sq * a.torsion * b.torsion);
                 }
             }
         }

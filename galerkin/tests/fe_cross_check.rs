@@ -7,7 +7,9 @@
 //! against closed forms) are read.
 
 use control::ModeKind;
-use galerkin::{Beam, BeamStation, BendingStiffnessFrame, GalerkinOptions, Twist, solve};
+use galerkin::{
+    Beam, BeamEquations, BeamStation, BendingStiffnessFrame, GalerkinOptions, Twist, solve,
+};
 use nalgebra::DMatrix;
 
 /// Values and derivatives of one local degree of freedom's shape function at a point:
@@ -43,7 +45,15 @@ struct Fe {
 }
 
 /// FE model with `per_segment` elements in each segment between property stations.
-fn assemble(beam: &Beam, per_segment: usize, omega: f64, rotate_stiffness: bool) -> Fe {
+/// `hodges_dowell` adds the mass-centre normal offset, tension-centre and trapeze terms
+/// (`BeamEquations::HodgesDowell`); without it the station fields are ignored (eq. 21-23).
+fn assemble(
+    beam: &Beam,
+    per_segment: usize,
+    omega: f64,
+    rotate_stiffness: bool,
+    hodges_dowell: bool,
+) -> Fe {
     let mut nodes = vec![0.0];
     for s in beam.stations().windows(2) {
         for i in 1..=per_segment {
@@ -112,7 +122,13 @@ fn assemble(beam: &Beam, per_segment: usize, omega: f64, rotate_stiffness: bool)
             for j in 0..3 {
                 dofs[8 + j].t = quad[j];
             }
-            let p = beam.properties_at(x);
+            let mut p = beam.properties_at(x);
+            if !hodges_dowell {
+                p.mass_offset_z = 0.0;
+                p.tension_offset_y = 0.0;
+                p.tension_offset_z = 0.0;
+                p.tension_radius_sq = 0.0;
+            }
             let a = beam.twist_at(x);
             let (s, c) = a.sin_cos();
             let (dww, dvv, dwv) = if rotate_stiffness {
@@ -129,27 +145,42 @@ fn assemble(beam: &Beam, per_segment: usize, omega: f64, rotate_stiffness: bool)
             };
             let tension = omega * omega * (tail[el + 1] + simpson(x, xb));
             let mm = p.mass_per_length;
-            let me = mm * p.e;
             let r = x + e1;
-            let k2 = p.k_m1 * p.k_m1 + p.k_m2 * p.k_m2;
-            let prop = mm * (2.0 * a).cos() * (p.k_m2 * p.k_m2 - p.k_m1 * p.k_m1);
+            // Hodges-Dowell completion: mass centre at (e, z_m), tension centre at (e_A, z_A)
+            // in the section frame; their hub-frame flap (Z) and lag (Y) displacements per unit
+            // twist are ∂Z/∂α = y cos α − z sin α and ∂Y/∂α = −(y sin α + z cos α).
+            let zm = p.mass_offset_z;
+            let dz_mass = p.e * c - zm * s;
+            let dy_mass = -(p.e * s + zm * c);
+            let dz_tension = p.tension_offset_y * c - p.tension_offset_z * s;
+            let dy_tension = -(p.tension_offset_y * s + p.tension_offset_z * c);
+            let me = mm;
+            let k2 = p.k_m1 * p.k_m1 + p.k_m2 * p.k_m2 + zm * zm;
+            let prop = mm * (2.0 * a).cos() * (p.k_m2 * p.k_m2 - p.k_m1 * p.k_m1 - zm * zm);
             let o2 = omega * omega;
             for (i, di) in dofs.iter().enumerate() {
                 for (j, dj) in dofs.iter().enumerate() {
                     let mass = mm * (di.w[0] * dj.w[0] + di.v[0] * dj.v[0])
-                        + me * c * (di.t[0] * dj.w[0] + di.w[0] * dj.t[0])
-                        - me * s * (di.t[0] * dj.v[0] + di.v[0] * dj.t[0])
+                        + me * dz_mass * (di.t[0] * dj.w[0] + di.w[0] * dj.t[0])
+                        + me * dy_mass * (di.t[0] * dj.v[0] + di.v[0] * dj.t[0])
                         + mm * k2 * di.t[0] * dj.t[0];
                     let elastic = dww * di.w[2] * dj.w[2]
                         + dwv * (di.w[2] * dj.v[2] + di.v[2] * dj.w[2])
                         + dvv * di.v[2] * dj.v[2]
                         + p.gj * di.t[1] * dj.t[1];
+                    // Prestress energy σ₀ ε with σ₀ = E T/EA: the strain terms −w'' Z − v'' Y
+                    // at second order in (θ, w, v) and ½(y² + z²) θ'².
+                    let prestress = tension
+                        * (-dz_tension * (di.t[0] * dj.w[2] + di.w[2] * dj.t[0])
+                            - dy_tension * (di.t[0] * dj.v[2] + di.v[2] * dj.t[0])
+                            + p.tension_radius_sq * di.t[1] * dj.t[1]);
                     let rot = tension * (di.w[1] * dj.w[1] + di.v[1] * dj.v[1])
+                        + prestress
                         + o2 * (-mm * di.v[0] * dj.v[0]
                             + prop * di.t[0] * dj.t[0]
-                            + me * r * c * (di.t[0] * dj.w[1] + di.w[1] * dj.t[0])
-                            - me * r * s * (di.t[0] * dj.v[1] + di.v[1] * dj.t[0])
-                            + me * s * (di.t[0] * dj.v[0] + di.v[0] * dj.t[0]));
+                            + me * r * dz_mass * (di.t[0] * dj.w[1] + di.w[1] * dj.t[0])
+                            + me * r * dy_mass * (di.t[0] * dj.v[1] + di.v[1] * dj.t[0])
+                            - me * dy_mass * (di.t[0] * dj.v[0] + di.v[0] * dj.t[0]));
                     m[(idx[i], idx[j])] += wq * mass;
                     k[(idx[i], idx[j])] += wq * (elastic + rot);
                 }
@@ -192,6 +223,10 @@ fn tapered_twisted_beam() -> Beam {
         e: -0.03,
         k_m1: 0.01,
         k_m2: 0.07,
+        mass_offset_z: 0.004,
+        tension_offset_y: -0.035,
+        tension_offset_z: 0.003,
+        tension_radius_sq: 0.0065,
     };
     let rows = vec![
         BeamStation {
@@ -207,6 +242,8 @@ fn tapered_twisted_beam() -> Beam {
             mass_per_length: 2.5,
             ei_flap: 1.5e4,
             e: -0.01,
+            tension_offset_y: -0.02,
+            tension_radius_sq: 0.004,
             ..s
         },
     ];
@@ -220,65 +257,90 @@ fn tapered_twisted_beam() -> Beam {
 }
 
 // Reference: the independent FE model above (Hermite-cubic / quadratic elements, 3 × 32
-// elements, Richardson-extrapolated with 3 × 16 elements), for a tapered, twisted (−8° pretwist + 8.6° pitch), eccentric (e ≠ 0), product-
-// stiffness beam, non-rotating and at Ω = 44.5 rad/s, in both stiffness frames. First 10
-// frequencies (flap, lag and torsion families, coupled). Tolerance 1e-5 relative: the
-// extrapolated FE model's residual error plus the Galerkin truncation error (~1e-5 at N = 20 on
-// the rotating table).
+// elements, Richardson-extrapolated with 3 × 16 elements), for a tapered, twisted (−8° pretwist
+// + 8.6° pitch), eccentric (e ≠ 0, z_m ≠ 0), product-stiffness beam with an offset tension
+// centre (e_A, z_A, k_A² varying along the span), non-rotating and at Ω = 44.5 rad/s, in both
+// stiffness frames and both equation sets (the paper's eq. 21-23 and the Hodges-Dowell
+// completion). First 10 frequencies (flap, lag and torsion families, coupled). Tolerance 2e-5
+// relative: the extrapolated FE model's residual error plus the Galerkin truncation error
+// (~1e-5 at N = 20 on the rotating table).
 #[test]
 fn galerkin_matches_independent_finite_elements() {
     let beam = tapered_twisted_beam();
-    for rotate in [true, false] {
-        let frame = if rotate {
-            BendingStiffnessFrame::SectionRotatedByTwist
-        } else {
-            BendingStiffnessFrame::AsGiven
-        };
+    // The two equation sets really differ on this beam (so each FE comparison tests its own
+    // terms): some of the first 10 rotating frequencies move by more than 1e-3.
+    let freqs = |equations| {
         let opts = GalerkinOptions {
-            stiffness_frame: frame,
+            equations,
             ..GalerkinOptions::default()
         };
-        for omega in [0.0, 44.5] {
-            let fine = fe_frequencies(&assemble(&beam, 32, omega, rotate));
-            let coarse = fe_frequencies(&assemble(&beam, 16, omega, rotate));
-            // Richardson extrapolation for the O(h⁴) frequency error of both element types.
-            let fe: Vec<f64> = fine
-                .iter()
-                .zip(&coarse)
-                .map(|(f, c)| f + (f - c) / 15.0)
-                .collect();
-            let sol = solve(&beam, omega, &opts).unwrap();
-            let g = sol.frequencies_rad_s();
-            let mut worst: f64 = 0.0;
-            for i in 0..10 {
-                let err = (g[i] - fe[i]).abs() / fe[i];
-                let fe_err = (coarse[i] - fe[i]).abs() / fe[i];
-                worst = worst.max(err);
+        solve(&beam, 44.5, &opts).unwrap().frequencies_rad_s()
+    };
+    let (hd, paper) = (
+        freqs(BeamEquations::HodgesDowell),
+        freqs(BeamEquations::PaperAsWritten),
+    );
+    let moved = (0..10)
+        .map(|i| ((hd[i] - paper[i]) / paper[i]).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 1e-3, "largest change {moved:.2e}");
+    for (equations, hodges_dowell) in [
+        (BeamEquations::HodgesDowell, true),
+        (BeamEquations::PaperAsWritten, false),
+    ] {
+        for rotate in [true, false] {
+            let frame = if rotate {
+                BendingStiffnessFrame::SectionRotatedByTwist
+            } else {
+                BendingStiffnessFrame::AsGiven
+            };
+            let opts = GalerkinOptions {
+                stiffness_frame: frame,
+                equations,
+                ..GalerkinOptions::default()
+            };
+            for omega in [0.0, 44.5] {
+                let fine = fe_frequencies(&assemble(&beam, 32, omega, rotate, hodges_dowell));
+                let coarse = fe_frequencies(&assemble(&beam, 16, omega, rotate, hodges_dowell));
+                // Richardson extrapolation for the O(h⁴) frequency error of both element types.
+                let fe: Vec<f64> = fine
+                    .iter()
+                    .zip(&coarse)
+                    .map(|(f, c)| f + (f - c) / 15.0)
+                    .collect();
+                let sol = solve(&beam, omega, &opts).unwrap();
+                let g = sol.frequencies_rad_s();
+                let mut worst: f64 = 0.0;
+                for i in 0..10 {
+                    let err = (g[i] - fe[i]).abs() / fe[i];
+                    let fe_err = (coarse[i] - fe[i]).abs() / fe[i];
+                    worst = worst.max(err);
+                    assert!(
+                        err < 2e-5,
+                        "{equations:?}, Ω = {omega}, rotate = {rotate}, mode {i}: galerkin {} vs FE {} (FE halving change {fe_err:.1e})",
+                        g[i],
+                        fe[i]
+                    );
+                }
+                eprintln!(
+                    "{equations:?}, Ω = {omega}, rotate = {rotate}: max rel difference Galerkin vs FE {worst:.2e}"
+                );
+                // The twisted, eccentric beam really is coupled: some low mode mixes families.
+                assert!(sol.modes.iter().take(10).any(|m| {
+                    let p = m.participation;
+                    p.flap
+                        .min(p.lag)
+                        .max(p.flap.min(p.torsion))
+                        .max(p.lag.min(p.torsion))
+                        > 1e-3
+                }));
                 assert!(
-                    err < 2e-5,
-                    "Ω = {omega}, rotate = {rotate}, mode {i}: galerkin {} vs FE {} (FE halving change {fe_err:.1e})",
-                    g[i],
-                    fe[i]
+                    sol.modes
+                        .iter()
+                        .take(10)
+                        .any(|m| m.kind == ModeKind::Torsion)
                 );
             }
-            eprintln!(
-                "Ω = {omega}, rotate = {rotate}: max rel difference Galerkin vs FE {worst:.2e}"
-            );
-            // The twisted, eccentric beam really is coupled: some low mode mixes families.
-            assert!(sol.modes.iter().take(10).any(|m| {
-                let p = m.participation;
-                p.flap
-                    .min(p.lag)
-                    .max(p.flap.min(p.torsion))
-                    .max(p.lag.min(p.torsion))
-                    > 1e-3
-            }));
-            assert!(
-                sol.modes
-                    .iter()
-                    .take(10)
-                    .any(|m| m.kind == ModeKind::Torsion)
-            );
         }
     }
 }
@@ -302,6 +364,10 @@ fn propeller_moment_raises_torsion_as_closed_form() {
             e: 0.0,
             k_m1: k1,
             k_m2: k2,
+            mass_offset_z: 0.0,
+            tension_offset_y: 0.0,
+            tension_offset_z: 0.0,
+            tension_radius_sq: 0.0,
         };
         let beam = Beam::uniform_station(l, 0.5, s)
             .unwrap()

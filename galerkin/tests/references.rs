@@ -42,6 +42,10 @@ fn station(
         e,
         k_m1,
         k_m2,
+        mass_offset_z: 0.0,
+        tension_offset_y: 0.0,
+        tension_offset_z: 0.0,
+        tension_radius_sq: 0.0,
     }
 }
 
@@ -232,6 +236,10 @@ fn coupled_station() -> BeamStation {
         e: -0.03,
         k_m1: 0.01,
         k_m2: 0.07,
+        mass_offset_z: 0.0,
+        tension_offset_y: 0.0,
+        tension_offset_z: 0.0,
+        tension_radius_sq: 0.0,
     }
 }
 

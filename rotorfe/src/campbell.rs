@@ -10,7 +10,6 @@ use serde::Serialize;
 
 use crate::error::RotorfeError;
 use crate::plot::{Chart, Series, SeriesStyle};
-use crate::spanwise::mac;
 
 /// Highest per-rev line drawn and searched for crossings.
 pub const MAX_PER_REV: u32 = 8;
@@ -54,82 +53,46 @@ pub struct CampbellDiagram {
     pub crossings: Vec<Crossing>,
 }
 
-fn stacked(m: &control::Mode, chord: f64) -> Vec<f64> {
-    m.shape
-        .w
-        .iter()
-        .chain(&m.shape.v)
-        .copied()
-        .chain(m.shape.theta.iter().map(|t| t * chord))
-        .collect()
-}
-
 /// Follows the lowest `n_track` modes of `models[0]` through the later models (one per rotor
 /// speed, each with spanwise shapes on the same stations; give each model more modes than
-/// `n_track` so that a tracked mode that rises past others is still among them). At each step
-/// the pairs (tracked mode, new mode) are assigned greedily in descending MAC, each new mode
-/// used once; `twist_length_m` weighs twist against displacement.
+/// `n_track` so that a tracked mode that rises past others is still among them), by
+/// [`control::tracking::track_by_mac`]: at each step the pairs (tracked mode, new mode) are
+/// assigned greedily in descending MAC, each new mode used once; `twist_length_m` weighs twist
+/// against displacement. Then the 1P-8P crossings are found on the tracked curves.
 pub fn track(
     solver: &str,
     models: &[ModalModel],
     n_track: usize,
     twist_length_m: f64,
 ) -> Result<CampbellDiagram, RotorfeError> {
-    let first = models.first().ok_or_else(|| RotorfeError::Argument {
-        name: "--steps".into(),
-        message: "a Campbell diagram needs at least one rotor speed".into(),
-    })?;
-    let n = n_track.min(first.modes.len());
-    let mut curves: Vec<CampbellCurve> = first.modes[..n]
-        .iter()
-        .map(|m| CampbellCurve {
-            kind: m.kind,
-            order: m.order,
-            frequency_hz: vec![m.frequency_hz()],
-            mac_with_previous: vec![1.0],
+    if models.is_empty() {
+        return Err(RotorfeError::Argument {
+            name: "--steps".into(),
+            message: "a Campbell diagram needs at least one rotor speed".into(),
+        });
+    }
+    let tracks = control::tracking::track_by_mac(
+        models,
+        n_track,
+        &control::tracking::TrackingOptions {
+            twist_length_m,
+            assignment: control::tracking::Assignment::Greedy,
+        },
+    )?;
+    let curves: Vec<CampbellCurve> = tracks
+        .tracks
+        .into_iter()
+        .map(|t| CampbellCurve {
+            kind: t.kind,
+            order: t.order,
+            frequency_hz: t
+                .omega_rad_s
+                .iter()
+                .map(|w| w / (2.0 * std::f64::consts::PI))
+                .collect(),
+            mac_with_previous: t.mac_with_previous,
         })
         .collect();
-    let mut previous: Vec<Vec<f64>> = first.modes[..n]
-        .iter()
-        .map(|m| stacked(m, twist_length_m))
-        .collect();
-    for model in &models[1..] {
-        let next: Vec<Vec<f64>> = model
-            .modes
-            .iter()
-            .map(|m| stacked(m, twist_length_m))
-            .collect();
-        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * next.len());
-        for (i, p) in previous.iter().enumerate() {
-            for (j, q) in next.iter().enumerate() {
-                if p.len() == q.len() {
-                    pairs.push((mac(p, q), i, j));
-                }
-            }
-        }
-        pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let mut assigned = vec![None; n];
-        let mut used = vec![false; next.len()];
-        for (value, i, j) in pairs {
-            if assigned[i].is_none() && !used[j] {
-                assigned[i] = Some((j, value));
-                used[j] = true;
-            }
-        }
-        for (i, a) in assigned.into_iter().enumerate() {
-            match a {
-                Some((j, value)) => {
-                    curves[i].frequency_hz.push(model.modes[j].frequency_hz());
-                    curves[i].mac_with_previous.push(value);
-                    previous[i] = next[j].clone();
-                }
-                None => {
-                    curves[i].frequency_hz.push(f64::NAN);
-                    curves[i].mac_with_previous.push(0.0);
-                }
-            }
-        }
-    }
     let speeds: Vec<f64> = models.iter().map(|m| m.rotor_speed_rad_s).collect();
     let crossings = crossings(&speeds, &curves);
     Ok(CampbellDiagram {

@@ -75,8 +75,12 @@ pub struct MeshOptions {
     #[arg(long, value_enum, conflicts_with = "elements")]
     pub mesh: Option<MeshArg>,
     /// Target number of elements (balanced divisions are chosen).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", conflicts_with = "divisions")]
     pub elements: Option<usize>,
+    /// Explicit divisions `CONTOUR,CORE,SPAN`: element edges around the section contour, across
+    /// the core thickness and along the span (one shell layer), instead of a preset.
+    #[arg(long, value_name = "NC,NZ,NS", conflicts_with = "mesh")]
+    pub divisions: Option<String>,
     /// Element formulation.
     #[arg(long, value_enum)]
     pub element: Option<ElementArg>,
@@ -141,7 +145,7 @@ pub enum Command {
         solver: SolverArg,
         #[command(flatten)]
         config: ConfigArg,
-        /// Beam properties given directly (TOML, DESIGN.md §6), instead of a section analysis.
+        /// Beam properties given directly (TOML: `length_m`, `root_offset_m` and `[[station]]` tables, see `galerkin::BeamFile`), instead of a section analysis.
         #[arg(long, value_name = "FILE", conflicts_with = "config")]
         beam: Option<PathBuf>,
         /// Rotor speed, rad/s (default 0: non-rotating).
@@ -194,7 +198,7 @@ pub enum Command {
         nmodes: usize,
         #[command(flatten)]
         mesh: MeshOptions,
-        /// Directory for campbell.json and the plot.
+        /// Directory for campbell_<solver>.json and its plot (.svg, .png).
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Print JSON instead of a table.
@@ -207,7 +211,8 @@ pub enum Command {
     Convergence {
         #[command(flatten)]
         config: ConfigArg,
-        /// Mesh levels: presets (coarse, medium, fine, paper) or element counts, comma-separated.
+        /// Mesh levels, comma-separated: presets (coarse, medium, fine, paper), element counts, or
+        /// explicit divisions CONTOURxCORExSPAN (e.g. 120x6x300).
         #[arg(long, value_delimiter = ',', default_value = "coarse,medium,fine")]
         levels: Vec<String>,
         /// Element formulation.

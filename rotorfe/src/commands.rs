@@ -483,6 +483,9 @@ pub fn fe_choice(
 ) -> Result<(fe_study::MeshChoice, fe_core::element::ElementKind, String), RotorfeError> {
     use crate::cli::{ElementArg, MeshArg};
     let choice = match (mesh.elements, mesh.mesh) {
+        _ if mesh.divisions.is_some() => fe_study::MeshChoice::Divisions(
+            fe_study::parse_divisions(mesh.divisions.as_deref().unwrap_or_default())?,
+        ),
         (Some(n), _) => fe_study::MeshChoice::Elements(n),
         (None, Some(p)) => fe_study::MeshChoice::Preset(match p {
             MeshArg::Coarse => fe_mesh::MeshPreset::Coarse,
@@ -512,6 +515,7 @@ pub fn fe_document(sol: &fe_study::FeSolution) -> ModesDocument {
         nodes: sol.blade.mesh.n_nodes(),
         dofs: sol.dofs,
         element_type: sol.element_type.clone(),
+        divisions: Some(sol.divisions),
     });
     doc.timings_s = Some(sol.timings);
     doc.sturm = Some(serde_json::json!({
@@ -637,10 +641,14 @@ pub fn convergence_command(
     for l in levels {
         let choice = match l.parse::<usize>() {
             Ok(n) => fe_study::MeshChoice::Elements(n),
+            Err(_) if l.contains('x') => {
+                fe_study::MeshChoice::Divisions(fe_study::parse_divisions(&l.replace('x', ","))?)
+            }
             Err(_) => fe_study::MeshChoice::from_name(l).map_err(|_| RotorfeError::Argument {
                 name: "--levels".into(),
                 message: format!(
-                    "\"{l}\": expected coarse, medium, fine, paper or an element count"
+                    "\"{l}\": expected coarse, medium, fine, paper, an element count or \
+                     divisions CONTOURxCORExSPAN"
                 ),
             })?,
         };
@@ -649,6 +657,7 @@ pub fn convergence_command(
     let mesh = crate::cli::MeshOptions {
         mesh: None,
         elements: None,
+        divisions: None,
         element,
     };
     let (_, kind, name) = fe_choice(&cfg, &mesh)?;
@@ -683,7 +692,8 @@ pub fn export_command(
     check_nmodes(nmodes)?;
     let cfg = BladeConfig::load(config)?;
     let (choice, kind, name) = fe_choice(&cfg, mesh)?;
-    let blade = fe_mesh::mesh_blade(&fe_study::blade_mesh_spec(&cfg, choice)?)?;
+    let spec = fe_study::blade_mesh_spec(&cfg, choice)?;
+    let blade = fe_mesh::mesh_blade(&spec)?;
     match format {
         ExportFormat::Vtk => {
             crate::output::produce_atomic(out, |tmp| {
@@ -715,17 +725,25 @@ pub fn export_command(
             let asm = fe_core::assembly::Assembler::new(&blade.mesh, &mats, kind, dofs)?;
             let mut k = asm.assemble_stiffness()?;
             let m = asm.assemble_mass(fe_core::element::MassKind::Consistent)?;
+            // Rotating: K is K + K_sigma - Omega^2 M_Omega and the skew-symmetric Coriolis
+            // matrix G is written beside it (it does not enter the real-mode problem).
+            let mut coriolis = None;
             if omega > 0.0 {
-                let state = fe_core::rotating::RotatingState::stress_stiffened(
-                    &asm,
-                    &k,
-                    fe_core::rotating::SpinAxis::default(),
-                    omega,
-                )?;
+                let axis = fe_core::rotating::SpinAxis::default();
+                let state =
+                    fe_core::rotating::RotatingState::stress_stiffened(&asm, &k, axis, omega)?;
                 k = state.rotating_stiffness(&k)?;
+                coriolis = Some(fe_core::rotating::assemble_coriolis(&asm, &axis, omega)?);
             }
             let stem = out.to_string_lossy().into_owned();
-            for (tag, a) in [("K", &k), ("M", &m)] {
+            let mut outputs = vec![
+                ("K", &k, fe_mesh::mtx::MtxSymmetry::SymmetricLower),
+                ("M", &m, fe_mesh::mtx::MtxSymmetry::SymmetricLower),
+            ];
+            if let Some(g) = &coriolis {
+                outputs.push(("G", g, fe_mesh::mtx::MtxSymmetry::General));
+            }
+            for (tag, a, symmetry) in outputs {
                 let path = PathBuf::from(format!("{stem}_{tag}.mtx"));
                 let (sym, values) = (a.symbolic(), a.val());
                 let csc = fe_mesh::mtx::CscRef {
@@ -736,19 +754,20 @@ pub fn export_command(
                     values,
                 };
                 crate::output::produce_atomic(&path, |tmp| {
-                    Ok(fe_mesh::mtx::write_mtx(
-                        tmp,
-                        csc,
-                        fe_mesh::mtx::MtxSymmetry::SymmetricLower,
-                    )?)
+                    Ok(fe_mesh::mtx::write_mtx(tmp, csc, symmetry)?)
                 })?;
             }
         }
     }
+    let d = &spec.divisions;
     eprintln!(
-        "wrote {} ({} elements)",
+        "wrote {} ({} elements; divisions: contour {}, core {}, span {}, shell layers {})",
         out.display(),
-        blade.mesh.n_elements()
+        blade.mesh.n_elements(),
+        d.contour,
+        d.core_thickness,
+        d.span,
+        d.shell_layers
     );
     Ok(())
 }

@@ -40,6 +40,10 @@ pub struct GalerkinSpec {
     pub modes: usize,
     /// Which section analysis feeds the beam: `exact` or `paper`.
     pub section_method: String,
+    /// Beam equations: `hodges_dowell` (eq. 21-23 with the tension-centre, trapeze and normal
+    /// mass-offset terms; the default) or `paper_as_written` (eq. 21-23 as printed).
+    #[serde(default)]
+    pub equations: galerkin::BeamEquations,
 }
 
 /// FE model settings.
@@ -54,6 +58,15 @@ pub struct FeSpec {
     pub hourglass_scaling: f64,
     /// Number of modes.
     pub modes: usize,
+    /// Lanczos block size: right-hand sides solved together per pass over the factor (default
+    /// 8: on the paper-size blade, 20 modes took 13 block solves against 16 with 4, each pass
+    /// costing about the same because the solve is bound by reading the factor).
+    #[serde(default = "default_block_size")]
+    pub block_size: usize,
+}
+
+fn default_block_size() -> usize {
+    8
 }
 
 /// Strip-theory aerodynamics (paper §2.4).
@@ -204,6 +217,12 @@ impl BladeConfig {
             )));
         }
         positive("fe.hourglass_scaling", self.fe.hourglass_scaling)?;
+        if !(1..=64).contains(&self.fe.block_size) {
+            return Err(RotorfeError::Config(format!(
+                "fe.block_size = {}: expected 1 to 64 right-hand sides per block",
+                self.fe.block_size
+            )));
+        }
         for (name, v) in [
             ("damping.flap", self.damping.flap),
             ("damping.lag", self.damping.lag),

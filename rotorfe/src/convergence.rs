@@ -39,6 +39,16 @@ pub struct LevelResult {
     pub first_lag_hz: f64,
     /// First torsion frequency, Hz.
     pub first_torsion_hz: f64,
+    /// The first ten frequencies in ascending order, Hz.
+    pub frequencies_hz: Vec<f64>,
+    /// Floating-point operations of one numeric factorization.
+    pub factor_flops: f64,
+    /// Factorization rate at the Lanczos shift, GFLOP/s (flops over its wall time).
+    pub factor_gflop_per_s: f64,
+    /// Block triangular solves with the factor, and their total time, s.
+    pub block_solves: usize,
+    /// Seconds in those solves.
+    pub solve_seconds: f64,
 }
 
 /// Richardson extrapolation of one mode's frequency from the three finest levels.
@@ -80,6 +90,14 @@ pub fn peak_memory_gib() -> f64 {
         .unwrap_or(0.0)
 }
 
+/// Resets this process's peak resident memory (VmHWM) to the current resident size, so that
+/// [`peak_memory_gib`] measures what follows (Linux `/proc/self/clear_refs`, value 5; a no-op
+/// where unavailable).
+pub fn reset_peak_memory() {
+    // Best effort: without /proc the peaks are cumulative, which the report states.
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
 /// Observed order and extrapolated value from three values on meshes with DOFs n1 < n2 < n3
 /// (h ∝ n^(-1/3); the mean refinement ratio is used).
 pub fn richardson(f: [f64; 3], n: [usize; 3]) -> (Option<f64>, Option<f64>) {
@@ -107,6 +125,7 @@ pub fn run(
     let mut out = Vec::new();
     for (name, choice) in levels {
         bar.set_message(format!("level {name}"));
+        reset_peak_memory();
         let request = FeRequest {
             mesh: *choice,
             element,
@@ -133,6 +152,21 @@ pub fn run(
                 first_flap_hz: first(ModeKind::Flap),
                 first_lag_hz: first(ModeKind::Lag),
                 first_torsion_hz: first(ModeKind::Torsion),
+                frequencies_hz: sol
+                    .modal
+                    .modes
+                    .iter()
+                    .take(10)
+                    .map(|m| m.frequency_hz())
+                    .collect(),
+                factor_flops: sol.solver.factor_flops,
+                factor_gflop_per_s: if sol.solver.factor_seconds > 0.0 {
+                    sol.solver.factor_flops / sol.solver.factor_seconds / 1e9
+                } else {
+                    0.0
+                },
+                block_solves: sol.solver.block_solves,
+                solve_seconds: sol.solver.solve_seconds,
             });
         }
         bar.inc(1);
@@ -187,6 +221,11 @@ impl Convergence {
             "time s",
             "peak GiB"
         );
+        s.pop();
+        s.push_str(&format!(
+            " {:>8} {:>8} {:>8} {:>8} {:>8}\n",
+            "asm s", "prest s", "fact s", "GFLOP/s", "solve s"
+        ));
         for l in &self.levels {
             s.push_str(&format!(
                 "{:>8} {:>7.2} {:>9} {:>9} {:>10.3e} {:>9.4} {:>9.4} {:>9.4} {:>8.2} {:>8.2}\n",
@@ -200,6 +239,15 @@ impl Convergence {
                 l.first_torsion_hz,
                 l.timings_s.total,
                 l.peak_memory_gib
+            ));
+            s.pop();
+            s.push_str(&format!(
+                " {:>8.2} {:>8.2} {:>8.2} {:>8.1} {:>8.2}\n",
+                l.timings_s.assembly,
+                l.timings_s.prestress,
+                l.timings_s.factorization,
+                l.factor_gflop_per_s,
+                l.solve_seconds
             ));
         }
         for e in &self.extrapolations {

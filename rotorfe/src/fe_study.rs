@@ -18,6 +18,8 @@ use fe_mesh::{BladeMesh, BladeMeshSpec, MeshDivisions, MeshPreset};
 use section::SectionProperties;
 use serde::Serialize;
 
+use std::sync::Arc;
+
 use crate::config::BladeConfig;
 use crate::error::RotorfeError;
 use crate::modes_json::Timings;
@@ -31,6 +33,35 @@ pub enum MeshChoice {
     Preset(MeshPreset),
     /// About this many elements, with balanced divisions.
     Elements(usize),
+    /// Explicit divisions.
+    Divisions(MeshDivisions),
+}
+
+/// Parses `CONTOUR,CORE,SPAN` (e.g. `120,6,300`) into divisions with one shell layer and a
+/// uniform span; the mesher validates the values themselves.
+pub fn parse_divisions(text: &str) -> Result<MeshDivisions, RotorfeError> {
+    let bad = || RotorfeError::Argument {
+        name: "--divisions".into(),
+        message: format!(
+            "got \"{text}\"; expected three positive integers CONTOUR,CORE,SPAN, e.g. 120,6,300"
+        ),
+    };
+    let parts: Vec<usize> = text
+        .split(',')
+        .map(|p| p.trim().parse::<usize>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    match parts[..] {
+        [contour, core_thickness, span] if contour > 0 && core_thickness > 0 && span > 0 => {
+            Ok(MeshDivisions {
+                shell_layers: 1,
+                contour,
+                core_thickness,
+                span,
+                span_grading: 1.0,
+            })
+        }
+        _ => Err(bad()),
+    }
 }
 
 impl MeshChoice {
@@ -95,6 +126,7 @@ pub fn blade_mesh_spec(
     spec.divisions = match choice {
         MeshChoice::Preset(p) => p.divisions(&spec)?,
         MeshChoice::Elements(n) => fe_mesh::blade::divisions_for_target(&spec, n)?,
+        MeshChoice::Divisions(d) => d,
     };
     Ok(spec)
 }
@@ -201,6 +233,12 @@ pub struct PrestressReport {
     pub root_axial_force_n: f64,
     /// The beam estimate ∫ m Ω² r dr over the blade, N.
     pub root_axial_force_beam_n: f64,
+    /// Modified-Newton updates of the stress-stiffened prestress.
+    pub iterations: usize,
+    /// Sparse factorizations the prestress needed.
+    pub factorizations: usize,
+    /// Relative change of the last update, ‖Δu‖/‖u‖.
+    pub relative_change: f64,
 }
 
 /// The Sturm-sequence check and solver figures, for the JSON document.
@@ -222,15 +260,37 @@ pub struct SolverReport {
     pub ordering: String,
     /// Thick restarts.
     pub restarts: usize,
+    /// Lanczos block size (right-hand sides per solve).
+    pub block_size: usize,
+    /// Krylov basis dimension.
+    pub krylov_dim: usize,
+    /// Block triangular solves with the factor.
+    pub block_solves: usize,
+    /// Seconds spent in those solves.
+    pub solve_seconds: f64,
+    /// Seconds of the numeric factorization at the Lanczos shift.
+    pub factor_seconds: f64,
+    /// Seconds of the Sturm-check factorization.
+    pub sturm_seconds: f64,
+    /// Floating-point operations of one numeric factorization.
+    pub factor_flops: f64,
+    /// Bytes of the numeric factor.
+    pub factor_bytes: usize,
+    /// Seconds of the fill-reducing ordering.
+    pub ordering_seconds: f64,
+    /// Seconds of the symbolic analysis (including the ordering).
+    pub symbolic_seconds: f64,
 }
 
 /// Everything an FE modal solve produces.
 #[derive(Debug, Clone)]
 pub struct FeSolution {
-    /// The mesh and its section.
-    pub blade: BladeMesh,
+    /// The mesh and its section, shared by every speed of a sweep.
+    pub blade: Arc<BladeMesh>,
     /// Element formulation name.
     pub element_type: String,
+    /// The divisions the mesh was built with.
+    pub divisions: MeshDivisions,
     /// Free DOFs.
     pub dofs: usize,
     /// The modes as a modal model (FE modes mass-normalized, φᵀMφ = 1).
@@ -298,7 +358,7 @@ pub fn fe_sweep(
     let pb = progress.spinner("meshing the blade");
     let t = Instant::now();
     let spec = blade_mesh_spec(cfg, choice)?;
-    let blade = fe_mesh::mesh_blade(&spec)?;
+    let blade = Arc::new(fe_mesh::mesh_blade(&spec)?);
     let mesh_seconds = t.elapsed().as_secs_f64();
 
     pb.set_message(format!(
@@ -318,13 +378,21 @@ pub fn fe_sweep(
     let mut symbolic: Option<fe_eigen::PencilSymbolic> = None;
     let options = LanczosOptions {
         n_wanted: n_modes,
+        block_size: cfg.fe.block_size,
         factor: fe_eigen::FactorOptions {
             ordering: Ordering::Metis,
             ..Default::default()
         },
         ..Default::default()
     };
-    for &omega in speeds {
+    // K and M move into the last speed's pencil instead of being copied (at the paper's mesh
+    // each is about 1 GB); earlier speeds get copies.
+    let mut k_store = Some(k);
+    let mut m_store = Some(m);
+    for (speed_index, &omega) in speeds.iter().enumerate() {
+        let last_speed = speed_index + 1 == speeds.len();
+        let released =
+            || RotorfeError::Output("internal: K and M were released before the last speed".into());
         let t_speed = Instant::now();
         let mut timings = Timings {
             mesh: mesh_seconds,
@@ -334,10 +402,11 @@ pub fn fe_sweep(
         // The rotating stiffness is a new matrix; at rest K itself is used (no copy: at the
         // paper's mesh K alone is about 1 GB).
         let (k_rot, prestress) = if omega > 0.0 {
+            let k = k_store.as_ref().ok_or_else(released)?;
             pb.set_message(format!("centrifugal prestress, Omega = {omega:.2} rad/s"));
             let t = Instant::now();
-            let state = RotatingState::stress_stiffened(&asm, &k, SpinAxis::default(), omega)?;
-            let k_rot = state.rotating_stiffness(&k)?;
+            let state = RotatingState::stress_stiffened(&asm, k, SpinAxis::default(), omega)?;
+            let k_rot = state.rotating_stiffness(k)?;
             let tip = state.mean_displacement(&blade.mesh.node_sets["tip"])?;
             let force = state.root_axial_force([1.0, 0.0, 0.0])?;
             let l = cfg.blade.length_m;
@@ -351,18 +420,29 @@ pub fn fe_sweep(
                     tip_displacement_m: tip,
                     root_axial_force_n: force,
                     root_axial_force_beam_n: beam_force,
+                    iterations: state.prestress_iterations,
+                    factorizations: state.prestress_factorizations,
+                    relative_change: state.prestress_relative_change,
                 }),
             )
         } else {
             (None, None)
         };
-        let k_eff = k_rot.as_ref().unwrap_or(&k);
-
         pb.set_message(format!(
             "shift-invert Lanczos ({n_dofs} DOFs, {n_modes} modes, Omega = {omega:.2} rad/s)"
         ));
         let t = Instant::now();
-        let pencil = fe_eigen::SymmetricPencil::new(k_eff.as_ref(), m.as_ref())?;
+        let (k_pencil, m_pencil) = if last_speed {
+            let pair = (k_rot.or_else(|| k_store.take()), m_store.take());
+            k_store = None;
+            pair
+        } else {
+            (k_rot.or_else(|| k_store.clone()), m_store.clone())
+        };
+        let (Some(k_pencil), Some(m_pencil)) = (k_pencil, m_pencil) else {
+            return Err(released());
+        };
+        let pencil = fe_eigen::SymmetricPencil::from_matrices(k_pencil, m_pencil)?;
         // The symbolic analysis (ordering and elimination tree) is computed once and reused for
         // every rotor speed: K + K_sigma - Omega^2 M_Omega shares the pattern of K.
         let reused = symbolic
@@ -462,10 +542,21 @@ pub fn fe_sweep(
             factor_nnz: sol.factor_stats.nnz_l,
             ordering: sol.factor_stats.ordering.to_string(),
             restarts: sol.stats.restarts,
+            block_size: sol.stats.block_size,
+            krylov_dim: sol.stats.krylov_dim,
+            block_solves: sol.stats.block_solves,
+            solve_seconds: sol.stats.solve_seconds,
+            factor_seconds: sol.stats.factor_seconds,
+            sturm_seconds: sol.stats.sturm_seconds,
+            factor_flops: sol.factor_stats.flops,
+            factor_bytes: sol.factor_stats.factor_bytes,
+            ordering_seconds: sol.factor_stats.ordering_seconds,
+            symbolic_seconds: sol.factor_stats.symbolic_seconds,
         };
         out.push(FeSolution {
-            blade: blade.clone(),
+            blade: Arc::clone(&blade),
             element_type: element_name.to_string(),
+            divisions: spec.divisions,
             dofs: n_dofs,
             modal,
             shapes,

@@ -29,6 +29,9 @@ pub struct MeshInfo {
     pub dofs: usize,
     /// Element formulation (`c3d8r`, `c3d8i`, `c3d8`).
     pub element_type: String,
+    /// Mesh divisions (shell layers, contour, core thickness, span, span grading).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub divisions: Option<fe_mesh::MeshDivisions>,
 }
 
 /// Wall-clock time of each phase of an FE solve, s.

@@ -37,7 +37,10 @@ pub fn blade_beam(cfg: &BladeConfig, analysis: &SectionAnalysis) -> Result<Beam,
 
 /// Galerkin options from the configuration.
 pub fn galerkin_options(cfg: &BladeConfig) -> GalerkinOptions {
-    GalerkinOptions::with_functions(cfg.galerkin.basis_per_family)
+    GalerkinOptions {
+        equations: cfg.galerkin.equations,
+        ..GalerkinOptions::with_functions(cfg.galerkin.basis_per_family)
+    }
 }
 
 /// Coupled modes of `beam` at rotor speed `omega` by the modified Galerkin method, as a

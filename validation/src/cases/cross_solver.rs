@@ -23,7 +23,7 @@ pub fn cases() -> Vec<Case> {
         group: Group::CrossSolver,
         speed: Speed::Fast,
         reference: "galerkin::solve on the block's beam properties (m = ρbh, EI = Ebh³/12, hb³/12, GJ = Gβbh³, κ_m1² = h²/12, κ_m2² = b²/12)",
-        tolerance: "1e-2 bending (3D vs Euler-Bernoulli: shear, rotary inertia, mesh ≤ 4e-3), 3e-2 torsion (8×4 section mesh overestimates J; warping restraint at the clamp)",
+        tolerance: "1e-2 bending (3D vs Euler-Bernoulli: shear, rotary inertia, mesh ≤ 4e-3), 3e-2 torsion (8×4 section mesh overestimates J; warping restraint at the clamp), 5e-2 on the centrifugal rise of torsion 1",
         run: block_beam,
     }]
 }
@@ -42,6 +42,12 @@ fn block_beam() -> Result<Outcome, ValidationError> {
         e: 0.0,
         k_m1: (h * h / 12.0).sqrt(),
         k_m2: (b * b / 12.0).sqrt(),
+        // homogeneous solid section: mass, tension and shear centres coincide; the trapeze
+        // radius is the polar radius of gyration of the area, (b² + h²)/12
+        mass_offset_z: 0.0,
+        tension_offset_y: 0.0,
+        tension_offset_z: 0.0,
+        tension_radius_sq: (b * b + h * h) / 12.0,
     };
     let beam = Beam::uniform_station(l, root, station).map_err(solver_error("galerkin::Beam"))?;
     let mesh = Mesh::block([root, -b / 2.0, -h / 2.0], [l, b, h], [40, 8, 4], "al");
@@ -98,8 +104,18 @@ fn block_beam() -> Result<Outcome, ValidationError> {
         }
     }
     if let [(Some(f0), Some(g0)), (Some(f1), Some(g1))] = torsion[..] {
+        // The centrifugal rise of torsion 1 is mostly the trapeze (tension-torsion) stiffening
+        // T k_A² θ'² of the Hodges-Dowell terms (galerkin::BeamEquations::HodgesDowell), which
+        // the 3D model carries through its stress stiffness: the two rises must agree. 5%:
+        // measured 2.2% (the FE 8×4 section and the clamp warping restraint shift the base).
+        out.compare(
+            "Ω=150 centrifugal rise of torsion 1, FE vs Galerkin (rad/s)",
+            f1 - f0,
+            g1 - g0,
+            5e-2,
+        );
         out.detail(format!(
-            "centrifugal rise of torsion 1 at Ω = 150 rad/s: FE {:.2} rad/s, Galerkin {:.2} rad/s (propeller moment alone: Ω²(κ_m2² − κ_m1²)/(2 κ_m² ω) ≈ {:.2}); the FE also carries the tension-torsion (trapeze) stiffening T·I_p/A θ'², which eq. 23 does not have",
+            "centrifugal rise of torsion 1 at Ω = 150 rad/s: FE {:.2} rad/s, Galerkin {:.2} rad/s; the propeller moment alone, Ω²(κ_m2² − κ_m1²)/(2 κ_m² ω), gives {:.2}: the rest is the trapeze term T k_A² θ'², k_A² = (b² + h²)/12",
             f1 - f0,
             g1 - g0,
             150f64.powi(2) * (b * b - h * h) / (b * b + h * h) / (2.0 * g0)

@@ -61,6 +61,12 @@ fn station(
         e,
         k_m1,
         k_m2,
+        // the published uniform-beam references are for beams with coincident centres and no
+        // trapeze term
+        mass_offset_z: 0.0,
+        tension_offset_y: 0.0,
+        tension_offset_z: 0.0,
+        tension_radius_sq: 0.0,
     }
 }
 

@@ -1,0 +1,76 @@
+//! Typed errors of the peer run and the machine-rate measurements.
+
+use thiserror::Error;
+
+/// Why a benchmark run could not produce its figures.
+#[derive(Debug, Error)]
+pub enum BenchError {
+    /// A command-line or input value outside its admissible range.
+    #[error("invalid {field} = {value}: expected {expected}")]
+    Invalid {
+        /// The field or option name.
+        field: String,
+        /// The value given.
+        value: String,
+        /// What was expected.
+        expected: String,
+    },
+    /// Text produced by another program (ccx `.dat`, GNU time, a child process) that does not
+    /// have the expected form.
+    #[error("cannot read {what}: {detail}")]
+    Parse {
+        /// What was being read.
+        what: String,
+        /// What was wrong, with an excerpt.
+        detail: String,
+    },
+    /// An external program (ccx, the rotorfe child process) failed.
+    #[error("{program} failed: {detail}")]
+    External {
+        /// The program.
+        program: String,
+        /// Exit status and the tail of its output.
+        detail: String,
+    },
+    /// A file-system or process error.
+    #[error("{context}: {source}")]
+    Io {
+        /// What was being done.
+        context: String,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// An error of rotorfe's FE pipeline.
+    #[error(transparent)]
+    Rotorfe(#[from] rotorfe::RotorfeError),
+    /// An error of the sparse eigensolver (kernel-rate measurement).
+    #[error(transparent)]
+    Eigen(#[from] fe_eigen::EigenError),
+    /// An error of the FE assembly (kernel-rate measurement).
+    #[error(transparent)]
+    Fe(#[from] fe_core::FeError),
+    /// An error of the mesh or `.inp` writer.
+    #[error(transparent)]
+    Mesh(#[from] fe_mesh::MeshError),
+}
+
+impl BenchError {
+    /// An [`BenchError::Invalid`] from displayable parts.
+    pub fn invalid(
+        field: impl Into<String>,
+        value: impl std::fmt::Display,
+        expected: impl Into<String>,
+    ) -> Self {
+        BenchError::Invalid {
+            field: field.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        }
+    }
+
+    /// A closure turning an I/O error into [`BenchError::Io`] with `context`.
+    pub fn io(context: impl Into<String>) -> impl FnOnce(std::io::Error) -> BenchError {
+        let context = context.into();
+        move |source| BenchError::Io { context, source }
+    }
+}
