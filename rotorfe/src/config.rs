@@ -63,6 +63,10 @@ pub struct FeSpec {
     /// costing about the same because the solve is bound by reading the factor).
     #[serde(default = "default_block_size")]
     pub block_size: usize,
+    /// Run the triangular solves and the Lanczos basis products on all threads (faer's
+    /// parallel supernodal solve) instead of one.
+    #[serde(default)]
+    pub parallel_solve: bool,
 }
 
 fn default_block_size() -> usize {

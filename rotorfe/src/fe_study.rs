@@ -381,6 +381,7 @@ pub fn fe_sweep(
         block_size: cfg.fe.block_size,
         factor: fe_eigen::FactorOptions {
             ordering: Ordering::Metis,
+            parallel_solve: cfg.fe.parallel_solve,
             ..Default::default()
         },
         ..Default::default()
