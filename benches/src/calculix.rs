@@ -79,42 +79,24 @@ pub struct CcxEigenvalue {
     pub frequency_hz: f64,
 }
 
-/// The rows of the first "E I G E N V A L U E   O U T P U T" table of a ccx `.dat` file.
+/// The rows of the first "E I G E N V A L U E   O U T P U T" table of a ccx `.dat` file, read
+/// by the validation crate's parser ([`validation::cases::calculix::parse_dat_eigenvalues`]);
+/// the frequency is ω/2π.
 pub fn parse_dat_eigenvalues(dat: &str) -> Result<Vec<CcxEigenvalue>, BenchError> {
-    const TITLE: &str = "E I G E N V A L U E   O U T P U T";
-    let start = dat.find(TITLE).ok_or_else(|| BenchError::Parse {
-        what: "ccx .dat file".into(),
-        detail: format!("no \"{TITLE}\" table"),
-    })?;
-    let mut rows = Vec::new();
-    for line in dat[start + TITLE.len()..].lines() {
-        let tokens: Vec<&str> = line.split_whitespace().collect();
-        let row = match tokens.as_slice() {
-            [mode, ev, omega, f, ..] => mode.parse::<usize>().ok().and_then(|mode| {
-                let (ev, omega, f) = (ev.parse().ok()?, omega.parse().ok()?, f.parse().ok()?);
-                Some(CcxEigenvalue {
-                    mode,
-                    eigenvalue: ev,
-                    omega_rad_s: omega,
-                    frequency_hz: f,
-                })
-            }),
-            _ => None,
-        };
-        match row {
-            Some(r) => rows.push(r),
-            // The header precedes the rows; the first other non-blank line ends the table.
-            None if !rows.is_empty() && !line.trim().is_empty() => break,
-            None => {}
-        }
-    }
-    if rows.is_empty() {
-        return Err(BenchError::Parse {
+    let rows =
+        validation::cases::calculix::parse_dat_eigenvalues(dat).map_err(|e| BenchError::Parse {
             what: "ccx .dat file".into(),
-            detail: format!("the \"{TITLE}\" table has no rows"),
-        });
-    }
-    Ok(rows)
+            detail: e.to_string(),
+        })?;
+    Ok(rows
+        .into_iter()
+        .map(|(mode, eigenvalue, omega_rad_s)| CcxEigenvalue {
+            mode,
+            eigenvalue,
+            omega_rad_s,
+            frequency_hz: omega_rad_s / std::f64::consts::TAU,
+        })
+        .collect())
 }
 
 /// The lines of ccx's standard output that say which solver and how many threads it used
@@ -337,7 +319,8 @@ mod tests {
         assert_eq!(rows[3].mode, 20);
         assert_eq!(rows[0].eigenvalue, 24.06915);
         assert_eq!(rows[1].omega_rad_s, 30.68750);
-        assert_eq!(rows[3].frequency_hz, 239.8566);
+        // ccx's own frequency column, 0.2398566E+03, to its 7 printed digits
+        assert!((rows[3].frequency_hz / 239.8566 - 1.0).abs() < 1e-6);
         // Internal consistency of ccx's columns: ω² = eigenvalue and f = ω/2π to 7 digits.
         for r in &rows {
             assert!((r.omega_rad_s.powi(2) / r.eigenvalue - 1.0).abs() < 1e-6);

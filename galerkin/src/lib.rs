@@ -66,7 +66,6 @@ pub mod beam;
 pub mod beam_file;
 pub mod campbell;
 pub mod error;
-pub mod mac;
 pub mod quadrature;
 pub mod solve;
 
@@ -75,5 +74,4 @@ pub use beam::{Beam, BeamStation, Twist};
 pub use beam_file::BeamFile;
 pub use campbell::{CampbellCurve, CampbellDiagram, campbell};
 pub use error::GalerkinError;
-pub use mac::modal_assurance_criterion;
 pub use solve::{GalerkinMode, GalerkinSolution, Orthonormality, solve};

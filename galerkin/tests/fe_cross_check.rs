@@ -6,6 +6,7 @@
 //! shared; only the interpolated station properties (`Beam::properties_at`, itself tested
 //! against closed forms) are read.
 
+mod common;
 use control::ModeKind;
 use galerkin::{
     Beam, BeamEquations, BeamStation, BendingStiffnessFrame, GalerkinOptions, Twist, solve,
@@ -19,24 +20,6 @@ struct Dof {
     w: [f64; 3],
     v: [f64; 3],
     t: [f64; 2],
-}
-
-/// Gauss-Legendre 5-point rule on [0, 1] (A&S Table 25.4).
-fn gauss5() -> [(f64, f64); 5] {
-    let x = [0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664];
-    let w = [
-        0.568_888_888_888_888_9,
-        0.478_628_670_499_366_5,
-        0.236_926_885_056_189_1,
-    ];
-    let pts = [
-        (-x[2], w[2]),
-        (-x[1], w[1]),
-        (x[0], w[0]),
-        (x[1], w[1]),
-        (x[2], w[2]),
-    ];
-    pts.map(|(t, wt)| (0.5 * (t + 1.0), 0.5 * wt))
 }
 
 struct Fe {
@@ -83,7 +66,7 @@ fn assemble(
             .chain((0..4).map(|j| 4 * el + [2, 3, 6, 7][j]))
             .chain((0..3).map(|j| nb + 2 * el + j))
             .collect();
-        for (xi, wq) in gauss5() {
+        for (xi, wq) in common::gauss5_unit() {
             let x = xa + xi * h;
             let wq = wq * h;
             // Hermite cubics and derivatives in x.

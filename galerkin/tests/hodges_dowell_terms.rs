@@ -2,6 +2,7 @@
 //! tension-centre offset couplings, the trapeze term and the normal mass-centre offset (module
 //! docs of `galerkin::assembly`).
 
+mod common;
 use control::ModeKind;
 use galerkin::{Beam, BeamEquations, BeamStation, GalerkinOptions, GalerkinSystem, Twist, solve};
 use nalgebra::{DMatrix, DVector};
@@ -115,31 +116,6 @@ fn zero_offsets_reproduce_the_paper_equations() {
     assert_eq!(paper.stiffness_per_omega_sq, hd.stiffness_per_omega_sq);
 }
 
-/// Composite 5-point Gauss-Legendre rule (A&S Table 25.4) on [0, l] with `panels` panels,
-/// written here independently of the crate's quadrature.
-fn gauss_points(l: f64, panels: usize) -> Vec<(f64, f64)> {
-    let x = [0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664];
-    let w = [
-        0.568_888_888_888_888_9,
-        0.478_628_670_499_366_5,
-        0.236_926_885_056_189_1,
-    ];
-    let rule = [
-        (-x[2], w[2]),
-        (-x[1], w[1]),
-        (x[0], w[0]),
-        (x[1], w[1]),
-        (x[2], w[2]),
-    ];
-    let h = l / panels as f64;
-    (0..panels)
-        .flat_map(|p| {
-            rule.iter()
-                .map(move |&(t, wt)| (h * (p as f64 + 0.5 * (t + 1.0)), 0.5 * h * wt))
-        })
-        .collect()
-}
-
 // Reference: integration by parts of the tension-centre coupling (module docs). For a uniform
 // beam at constant pitch α with z_A = z_m = 0, T(l) = 0, θ(0) = 0 and T' = −Ω² m (x + e1):
 //   ∫ −T e_A cos α θ w'' dx = ∫ [−m (x+e1) e_A cos α θ w' + T e_A cos α θ' w'] dx (per Ω²),
@@ -180,7 +156,7 @@ fn tension_centre_on_the_mass_centre_cancels_the_eccentric_tension() {
     let ot = nf + nl;
     let (sa, ca) = pitch.sin_cos();
     let tension = |x: f64| m * ((l * l - x * x) / 2.0 + e1 * (l - x));
-    let pts = gauss_points(l, 400);
+    let pts = common::composite_gauss5(l, 400);
     let scale = kr.amax();
     let mut checked = 0;
     for k in 0..opts.n_torsion {

@@ -482,18 +482,16 @@ pub fn fe_choice(
     mesh: &crate::cli::MeshOptions,
 ) -> Result<(fe_study::MeshChoice, fe_core::element::ElementKind, String), RotorfeError> {
     use crate::cli::{ElementArg, MeshArg};
-    let choice = match (mesh.elements, mesh.mesh) {
-        _ if mesh.divisions.is_some() => fe_study::MeshChoice::Divisions(
-            fe_study::parse_divisions(mesh.divisions.as_deref().unwrap_or_default())?,
-        ),
-        (Some(n), _) => fe_study::MeshChoice::Elements(n),
-        (None, Some(p)) => fe_study::MeshChoice::Preset(match p {
+    let choice = match (&mesh.divisions, mesh.elements, mesh.mesh) {
+        (Some(d), _, _) => fe_study::MeshChoice::Divisions(fe_study::parse_divisions(d)?),
+        (None, Some(n), _) => fe_study::MeshChoice::Elements(n),
+        (None, None, Some(p)) => fe_study::MeshChoice::Preset(match p {
             MeshArg::Coarse => fe_mesh::MeshPreset::Coarse,
             MeshArg::Medium => fe_mesh::MeshPreset::Medium,
             MeshArg::Fine => fe_mesh::MeshPreset::Fine,
             MeshArg::Paper => fe_mesh::MeshPreset::Paper,
         }),
-        (None, None) => fe_study::MeshChoice::from_name(&cfg.fe.mesh)?,
+        (None, None, None) => fe_study::MeshChoice::from_name(&cfg.fe.mesh)?,
     };
     let name = match mesh.element {
         Some(ElementArg::C3d8r) => "c3d8r",

@@ -1,7 +1,8 @@
 //! The FE–Galerkin cross-check: frequencies side by side by mode identity (kind and order) and
 //! the modal assurance criterion between the FE spanwise (w, v, θ) shapes and the Galerkin ones.
 
-use control::{ModalModel, ModeKind};
+use control::tracking::shape_mac;
+use control::{ModalModel, ModeKind, SpanwiseShape};
 use galerkin::GalerkinSolution;
 use serde::Serialize;
 
@@ -38,16 +39,6 @@ pub struct Comparison {
     pub mac_matrix: Vec<Vec<f64>>,
 }
 
-/// Stacks (w, v, θ·ℓ) of a shape so that one MAC covers all three families (θ weighted by the
-/// length ℓ, e.g. the chord).
-fn stacked(w: &[f64], v: &[f64], theta: &[f64], ell: f64) -> Vec<f64> {
-    w.iter()
-        .chain(v)
-        .copied()
-        .chain(theta.iter().map(|t| t * ell))
-        .collect()
-}
-
 /// Compares an FE modal model with a Galerkin solution at the same rotor speed. The Galerkin
 /// shapes are sampled at the FE span stations; `twist_length_m` weighs twist against
 /// displacement in the MAC.
@@ -57,22 +48,19 @@ pub fn compare(
     galerkin_model: &ModalModel,
     twist_length_m: f64,
 ) -> Comparison {
-    let g_shapes: Vec<Vec<f64>> = (0..galerkin_model.modes.len())
-        .map(|i| {
-            galerkin
-                .spanwise_shape(i, &fe.span_m)
-                .map(|s| stacked(&s.w, &s.v, &s.theta, twist_length_m))
-                .unwrap_or_default()
-        })
+    // Galerkin shapes sampled once at the FE stations (empty where sampling fails: MAC 0).
+    let g_shapes: Vec<SpanwiseShape> = (0..galerkin_model.modes.len())
+        .map(|i| galerkin.spanwise_shape(i, &fe.span_m).unwrap_or_default())
         .collect();
-    let f_shapes: Vec<Vec<f64>> = fe
+    let mac_matrix: Vec<Vec<f64>> = fe
         .modes
         .iter()
-        .map(|m| stacked(&m.shape.w, &m.shape.v, &m.shape.theta, twist_length_m))
-        .collect();
-    let mac_matrix: Vec<Vec<f64>> = f_shapes
-        .iter()
-        .map(|f| g_shapes.iter().map(|g| mac(f, g)).collect())
+        .map(|f| {
+            g_shapes
+                .iter()
+                .map(|g| shape_mac(&f.shape, g, twist_length_m).unwrap_or(0.0))
+                .collect()
+        })
         .collect();
     let mut modes = Vec::new();
     for (i, m) in fe.modes.iter().enumerate() {
@@ -85,7 +73,7 @@ pub fn compare(
             .position(|g| g.kind == m.kind && g.order == m.order)
         {
             let g = &galerkin_model.modes[j];
-            let gs = galerkin.spanwise_shape(j, &fe.span_m).unwrap_or_default();
+            let gs = &g_shapes[j];
             let (a, b) = match m.kind {
                 ModeKind::Flap => (&m.shape.w, &gs.w),
                 ModeKind::Lag => (&m.shape.v, &gs.v),

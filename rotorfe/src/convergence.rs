@@ -45,7 +45,7 @@ pub struct LevelResult {
     pub factor_flops: f64,
     /// Factorization rate at the Lanczos shift, GFLOP/s (flops over its wall time).
     pub factor_gflop_per_s: f64,
-    /// Block triangular solves with the factor, and their total time, s.
+    /// Block triangular solves with the factor.
     pub block_solves: usize,
     /// Seconds in those solves.
     pub solve_seconds: f64,
@@ -208,7 +208,7 @@ impl Convergence {
     /// A text table of the levels and the extrapolations.
     pub fn table(&self) -> String {
         let mut s = format!(
-            "mesh convergence ({})\n{:>8} {:>7} {:>9} {:>9} {:>10} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
+            "mesh convergence ({})\n{:>8} {:>7} {:>9} {:>9} {:>10} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}\n",
             self.element_type,
             "level",
             "Omega",
@@ -219,16 +219,16 @@ impl Convergence {
             "lag1 Hz",
             "tors1 Hz",
             "time s",
-            "peak GiB"
+            "peak GiB",
+            "asm s",
+            "prest s",
+            "fact s",
+            "GFLOP/s",
+            "solve s"
         );
-        s.pop();
-        s.push_str(&format!(
-            " {:>8} {:>8} {:>8} {:>8} {:>8}\n",
-            "asm s", "prest s", "fact s", "GFLOP/s", "solve s"
-        ));
         for l in &self.levels {
             s.push_str(&format!(
-                "{:>8} {:>7.2} {:>9} {:>9} {:>10.3e} {:>9.4} {:>9.4} {:>9.4} {:>8.2} {:>8.2}\n",
+                "{:>8} {:>7.2} {:>9} {:>9} {:>10.3e} {:>9.4} {:>9.4} {:>9.4} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.1} {:>8.2}\n",
                 l.level,
                 l.omega_rad_s,
                 l.elements,
@@ -238,11 +238,7 @@ impl Convergence {
                 l.first_lag_hz,
                 l.first_torsion_hz,
                 l.timings_s.total,
-                l.peak_memory_gib
-            ));
-            s.pop();
-            s.push_str(&format!(
-                " {:>8.2} {:>8.2} {:>8.2} {:>8.1} {:>8.2}\n",
+                l.peak_memory_gib,
                 l.timings_s.assembly,
                 l.timings_s.prestress,
                 l.timings_s.factorization,
