@@ -517,6 +517,10 @@ pub struct VibratoryDisturbance {
     pub label: String,
     /// One label per channel (`w_load`, `w_flap1_at_mode`, `w_2p_cos`, ...).
     pub channel_names: Vec<String>,
+    /// The fraction of the steady load the channels carry when the load is the paper's
+    /// fractional form (§2.4); `None` for loads at their full strip-theory amplitude (the
+    /// forward-flight azimuth harmonics).
+    pub fraction: Option<f64>,
 }
 
 /// Builds the vibratory disturbance `fraction · Fₙ · shape(t)` from the steady generalized
@@ -548,6 +552,7 @@ pub fn vibratory_disturbance(
             signal: Disturbance::Step(vec![1.0]),
             label: format!("{pct}% of the steady load, unit step"),
             channel_names: vec!["w_load".into()],
+            fraction: Some(load.fraction),
         }),
         Waveform::Harmonic(ExcitationFrequency::ModeFrequency) => {
             let nm = model.modes.len();
@@ -574,6 +579,7 @@ pub fn vibratory_disturbance(
                     .iter()
                     .map(|m| format!("w_{}{}_at_mode", m.kind, m.order))
                     .collect(),
+                fraction: Some(load.fraction),
             })
         }
         Waveform::Harmonic(ExcitationFrequency::PerRev(h)) => {
@@ -588,6 +594,7 @@ pub fn vibratory_disturbance(
                 scaled,
                 h as f64 * model.rotor_speed_rad_s,
                 format!("{pct}% of the steady load, sin {h}P"),
+                load.fraction,
             ))
         }
         Waveform::Harmonic(ExcitationFrequency::RadPerSec(w)) => {
@@ -602,18 +609,25 @@ pub fn vibratory_disturbance(
                 scaled,
                 w,
                 format!("{pct}% of the steady load, sin at {w} rad/s"),
+                load.fraction,
             ))
         }
     }
 }
 
-/// One channel driven by sin(ωt).
-fn single_sine(channel: Vec<f64>, omega_rad_s: f64, label: String) -> VibratoryDisturbance {
+/// One channel carrying `fraction` of the steady load, driven by sin(ωt).
+fn single_sine(
+    channel: Vec<f64>,
+    omega_rad_s: f64,
+    label: String,
+    fraction: f64,
+) -> VibratoryDisturbance {
     VibratoryDisturbance {
         channels: vec![channel],
         signal: Disturbance::Harmonics(vec![HarmonicComponent::sine(omega_rad_s, 1)]),
         label,
         channel_names: vec!["w_load".into()],
+        fraction: Some(fraction),
     }
 }
 
@@ -687,6 +701,7 @@ pub fn azimuth_harmonic_disturbance(
         }]),
         label: format!("forward flight, strip-theory {h}P harmonic of the azimuth loads"),
         channel_names: vec![format!("w_{h}p_cos"), format!("w_{h}p_sin")],
+        fraction: None,
     })
 }
 
@@ -785,6 +800,7 @@ pub fn forward_flight_excitation(
                 "forward flight, strip-theory azimuth harmonics 1P..{harmonics}P of the loads (u_t = Ωr + V sin ψ)"
             ),
             channel_names: names,
+            fraction: None,
         },
         mean,
         harmonics: content,

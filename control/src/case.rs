@@ -319,10 +319,7 @@ pub fn run_case_with(
     };
     result.settings = Some(CaseSettings {
         excitation_frequency_rad_s: excitations.clone(),
-        load_fraction: match spec.load {
-            LoadModel::Fraction(l) => Some(l.fraction),
-            LoadModel::AzimuthHarmonic(_) => None,
-        },
+        load_fraction: vib.fraction,
         load: vib.label.clone(),
         dt_s: spec.dt_s,
         t_end_s: spec.t_end_s,

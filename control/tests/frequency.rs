@@ -304,6 +304,9 @@ fn forward_flight_harmonics_match_the_closed_form() {
     let s = out.result.settings.as_ref().unwrap();
     assert_eq!(s.excitation_frequency_rad_s, [44.5, 89.0, 133.5, 178.0]);
     assert!(s.load.contains("1P..4P"), "{}", s.load);
+    // The harmonics act at their full strip-theory amplitude: no load fraction is reported
+    // (it was the spec's unused 2 % before).
+    assert_eq!(s.load_fraction, None);
     assert_eq!(
         out.result.state_space.as_ref().unwrap().disturbances[0],
         "w_1p_cos"
@@ -328,12 +331,10 @@ fn forward_flight_harmonics_match_the_closed_form() {
         },
     )
     .unwrap();
-    assert!(
-        scaled
-            .result
-            .settings
-            .unwrap()
-            .load
-            .contains("scaled-hover")
+    let scaled = scaled.result.settings.unwrap();
+    assert!(scaled.load.contains("scaled-hover"));
+    assert_eq!(
+        scaled.load_fraction,
+        Some(VibratoryLoad::default().fraction)
     );
 }

@@ -168,8 +168,8 @@ pub struct ControlOptions {
     /// Use the paper's eq. 76 input convention (load amplitude in B).
     #[arg(long)]
     pub paper_form: bool,
-    /// Forward flight: drive with the strip-theory azimuth harmonic of the loads instead of a
-    /// fraction of the mean load.
+    /// Forward flight: drive with the one strip-theory azimuth harmonic of the excitation (1P or
+    /// N_bP) instead of all the harmonics 1P … N_bP at once.
     #[arg(long)]
     pub azimuth_harmonic: bool,
     /// Forward flight: drive with the hover form (a fraction of the azimuth-mean load with the

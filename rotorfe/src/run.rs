@@ -175,6 +175,7 @@ fn write_study(
     let model = &speeds[1].galerkin;
     let arm = control_study::lift_arm_m(beam_props.shear_center_y);
     let mut control_rows = Vec::new();
+    let mut forward_harmonics = None;
     for (flight, excitation) in [
         (FlightKind::Hover, ExcitationKind::OnePerRev),
         (FlightKind::Hover, ExcitationKind::Step),
@@ -204,6 +205,9 @@ fn write_study(
             if let Some(h) = &study.harmonics {
                 obj.insert("harmonic_content".into(), json!(h));
             }
+        }
+        if let Some(h) = study.harmonics {
+            forward_harmonics = Some(h);
         }
         write_json(&p, &doc)?;
         add(&p);
@@ -299,6 +303,7 @@ fn write_study(
         &section,
         &speeds,
         &control_rows,
+        forward_harmonics.as_deref().map(|h| (model, h)),
         &table5,
         &sweep,
     ) + &paper_gap::report_section(&conventions, &explanations, &sensitivity);
@@ -308,6 +313,50 @@ fn write_study(
     bar.finish_and_clear();
     files.sort();
     Ok(files)
+}
+
+/// The forward-flight load's harmonic content: the amplitude √(a² + b²) of each azimuth
+/// harmonic hP of the generalized force of the first flap, lag and torsion modes.
+fn harmonic_content_md(
+    s: &mut String,
+    model: &ModalModel,
+    harmonics: &[control::aero::HarmonicContent],
+) {
+    let kinds = [ModeKind::Flap, ModeKind::Lag, ModeKind::Torsion];
+    let columns: Vec<Option<usize>> = kinds
+        .iter()
+        .map(|&k| model.modes.iter().position(|m| m.kind == k && m.order == 1))
+        .collect();
+    let _ = writeln!(
+        s,
+        "\nHarmonic content of the forward-flight load: amplitude √(a² + b²) of each mode's generalized force Fₙ at each azimuth harmonic (0 where it is below 1e-9 of the largest: with a constant angle of attack (Ωr + V sin ψ)² holds only 1P and 2P):\n"
+    );
+    let _ = writeln!(
+        s,
+        "| harmonic | ω (rad/s) | flap 1 | lag 1 | torsion 1 |\n|---|---|---|---|---|"
+    );
+    let largest = harmonics
+        .iter()
+        .flat_map(|h| h.amplitude.iter())
+        .fold(0.0f64, |m, a| m.max(a.abs()));
+    for h in harmonics {
+        let cells: Vec<String> = columns
+            .iter()
+            .map(|c| match c.and_then(|i| h.amplitude.get(i)) {
+                None => "-".into(),
+                Some(a) if a.abs() <= 1e-9 * largest => "0".into(),
+                Some(a) => format!("{a:.4e}"),
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "| {}P | {:.1} | {} |",
+            h.harmonic,
+            h.omega_rad_s,
+            cells.join(" | ")
+        );
+    }
+    let _ = writeln!(s);
 }
 
 fn plot_shapes(
@@ -412,6 +461,7 @@ fn report_md(
     section: &section::SectionAnalysis,
     speeds: &[SpeedResult],
     control_rows: &[(FlightKind, ExcitationKind, control::report::ControlResult)],
+    forward_harmonics: Option<(&ModalModel, &[control::aero::HarmonicContent])>,
     table5: &[(&str, f64, control::report::DofResult)],
     sweep: &control::sweep::SweepResult,
 ) -> String {
@@ -549,27 +599,32 @@ fn report_md(
     );
     let _ = writeln!(
         s,
-        "Input convention: `{}` (DESIGN.md §4). Vibratory load: {:.1}% of the strip-theory load.\n",
+        "Input convention: `{}` (DESIGN.md §4). Vibratory loads: hover and the steps carry {:.1}% of the steady strip-theory load (paper §2.4); forward flight 1P carries the strip-theory azimuth harmonics 1P…{}P of the loads at their full amplitude (u_t = Ωr + V sin ψ, untrimmed: constant angle of attack, no cyclic pitch), which is why its tip amplitudes are an order of magnitude above hover's.\n",
         cfg.control.input.name(),
-        100.0 * cfg.aero.vibratory_fraction
+        100.0 * cfg.aero.vibratory_fraction,
+        cfg.blade.blade_count
     );
     let _ = writeln!(
         s,
-        "| flight | excitation | flap reduction % | lag reduction % | torsion reduction % | flap peak uncontrolled → controlled (m) |"
+        "| flight | excitation | load | flap reduction % | lag reduction % | torsion reduction % | flap peak uncontrolled → controlled (m) |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     for (f, e, r) in control_rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {:.1} | {:.1} | {:.1} | {:.4} → {:.4} |",
+            "| {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.4} → {:.4} |",
             f.name(),
             e.name(),
+            r.settings.as_ref().map_or("-", |c| c.load.as_str()),
             r.flap.reduction_pct,
             r.lag.reduction_pct,
             r.torsion.reduction_pct,
             r.flap.uncontrolled_peak,
             r.flap.controlled_peak
         );
+    }
+    if let Some((model, harmonics)) = forward_harmonics {
+        harmonic_content_md(&mut s, model, harmonics);
     }
     let _ = writeln!(
         s,

@@ -310,6 +310,26 @@ fn run_writes_every_promised_file_and_replaces_results() {
     for heading in ["Tables 6-7", "Tables 8-9", "Table 4", "Table 5", "Q sweep"] {
         assert!(report.contains(heading), "report.md lacks {heading}");
     }
+    // Forward flight 1P runs on the strip-theory harmonics at full amplitude: the report names
+    // each case's load and gives the harmonic content, and the case's JSON reports no load
+    // fraction (issue 14); the hover case keeps the configured 2 %.
+    assert!(
+        report.contains("Harmonic content of the forward-flight load"),
+        "report.md lacks the harmonic content"
+    );
+    assert!(
+        report.contains("| 1P | 44.5 |"),
+        "report.md lacks the 1P row"
+    );
+    assert!(report.contains("strip-theory azimuth harmonics 1P..4P of the loads"));
+    let case = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(name)).unwrap()).unwrap()
+    };
+    assert!(case("control_forward_1p.json")["settings"]["load_fraction"].is_null());
+    assert_eq!(
+        case("control_hover_1p.json")["settings"]["load_fraction"].as_f64(),
+        Some(0.02)
+    );
     // No staging directories are left next to the output.
     let leftovers: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()
