@@ -205,6 +205,13 @@ fn write_study(
             if let Some(h) = &study.harmonics {
                 obj.insert("harmonic_content".into(), json!(h));
             }
+            if excitation == ExcitationKind::OnePerRev {
+                // The data behind the Bode plot, as `control --bode` gives it.
+                obj.insert(
+                    "frequency_response".into(),
+                    json!(outcome.frequency_response),
+                );
+            }
         }
         if let Some(h) = study.harmonics {
             forward_harmonics = Some(h);

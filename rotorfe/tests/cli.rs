@@ -326,6 +326,13 @@ fn run_writes_every_promised_file_and_replaces_results() {
         serde_json::from_str(&std::fs::read_to_string(out.join(name)).unwrap()).unwrap()
     };
     assert!(case("control_forward_1p.json")["settings"]["load_fraction"].is_null());
+    for name in ["control_hover_1p.json", "control_forward_1p.json"] {
+        // The Bode plot's data: the frequency grid and the per-rev lines, as `control --bode`.
+        let fr = &case(name)["frequency_response"];
+        assert!(fr.is_object(), "{name} lacks frequency_response");
+        assert!(fr["omega_rad_s"].as_array().is_some_and(|w| w.len() > 10));
+        assert!(fr["per_rev"].as_array().is_some_and(|l| l.len() == 4));
+    }
     assert_eq!(
         case("control_hover_1p.json")["settings"]["load_fraction"].as_f64(),
         Some(0.02)
