@@ -66,6 +66,12 @@ impl Progress {
 pub struct Stages(ProgressBar);
 
 impl Stages {
+    /// Prints `message` as a line of its own above the spinner (kept on the terminal when the
+    /// spinner clears; nothing when progress is hidden).
+    pub fn note(&self, message: &str) {
+        self.0.println(message);
+    }
+
     /// Clears the spinner.
     pub fn finish(&self) {
         self.0.finish_and_clear();

@@ -68,6 +68,47 @@ fn estimate_is_within_25_percent_of_the_measured_peak() {
     }
 }
 
+/// The text output of `modes --solver fe` states the estimate and the measured peak (issue 11:
+/// the estimate is reported beside the measurement); reference: the same figures of the JSON
+/// document of an identical run, in GiB to the two decimals printed (the estimate is exact and
+/// deterministic; the measured peak over the build's resident size is compared to 0.02 GiB,
+/// run-to-run allocator noise).
+#[test]
+fn text_output_states_the_estimate_beside_the_measured_peak() {
+    if !on_linux_proc() {
+        eprintln!("no /proc: peak memory cannot be measured, test skipped");
+        return;
+    }
+    let args = ["modes", "--solver", "fe", "--mesh", "coarse"];
+    let text = rotorfe(&args);
+    assert!(
+        text.status.success(),
+        "{}",
+        String::from_utf8_lossy(&text.stderr)
+    );
+    let text = String::from_utf8_lossy(&text.stdout).to_string();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("memory: estimated "))
+        .unwrap_or_else(|| panic!("no memory line in\n{text}"));
+    let gib = |field: &str| -> f64 {
+        let rest = &line[line.find(field).expect(field) + field.len()..];
+        rest.split(" GiB")
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .expect("a number of GiB")
+    };
+    let out = rotorfe(&[args.as_slice(), &["--json"]].concat());
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let m = &doc["memory"];
+    let json_gib = |k: &str| m[k].as_f64().expect(k) / (1u64 << 30) as f64;
+    assert!((gib("estimated ") - json_gib("memory_estimate_bytes")).abs() <= 0.005 + 1e-12);
+    let measured = json_gib("measured_peak_bytes") - json_gib("baseline_resident_bytes");
+    assert!((gib("measured ") - measured).abs() <= 0.02);
+}
+
 /// `--max-memory 0.001` (about 1 MiB) on the coarse mesh, whose mesh, K and M alone are
 /// about 34 MB by the closed-form counts: refused before meshing, exit code 1, the message
 /// names the flag and the estimate.

@@ -95,6 +95,12 @@ pub fn campbell(args: &CampbellArgs<'_>, progress: &Progress) -> Result<(), Roto
         SolverArg::Fe => {
             let spinner = progress.stages("building the FE model");
             let model = study::fe_model(&cfg, &props, &fe_spec(&cfg, args.mesh)?, &spinner)?;
+            spinner.note(&study::memory_estimate_line(
+                &model,
+                &speeds,
+                n,
+                study::sweep_kind(&speeds),
+            ));
             let models = model
                 .into_sweep(&speeds, n, &spinner)?
                 .into_iter()

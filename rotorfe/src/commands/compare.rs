@@ -35,11 +35,14 @@ pub fn compare(
     let beam = study::blade_beam(&cfg, &a)?;
     let galerkin = study::galerkin_sweep(&cfg, &beam, &speeds, cfg.galerkin.modes)?;
     let spinner = progress.stages("building the FE model");
-    let fe = study::fe_model(&cfg, &props, &fe_spec(&cfg, mesh)?, &spinner)?.into_sweep(
+    let model = study::fe_model(&cfg, &props, &fe_spec(&cfg, mesh)?, &spinner)?;
+    spinner.note(&study::memory_estimate_line(
+        &model,
         &speeds,
         cfg.fe.modes,
-        &spinner,
-    )?;
+        study::sweep_kind(&speeds),
+    ));
+    let fe = model.into_sweep(&speeds, cfg.fe.modes, &spinner)?;
     spinner.finish();
     let out: Vec<_> = fe
         .iter()

@@ -108,7 +108,15 @@ pub fn fe(args: &FeArgs<'_>, progress: &Progress) -> Result<(), RotorfeError> {
         ),
     )?;
     let sol = match &backend {
-        EigenBackend::Native => model.into_modes_at(omega, n, &spinner)?,
+        EigenBackend::Native => {
+            spinner.note(&study::memory_estimate_line(
+                &model,
+                &[omega],
+                n,
+                fe_blade::memory::SolveKind::Consuming,
+            ));
+            model.into_modes_at(omega, n, &spinner)?
+        }
         EigenBackend::Slepc { options, work_dir } => {
             spinner_stage(&spinner, "SLEPc Krylov-Schur with MUMPS");
             model.modes_at_slepc(omega, n, options, work_dir)?
@@ -151,6 +159,9 @@ pub fn fe(args: &FeArgs<'_>, progress: &Progress) -> Result<(), RotorfeError> {
             t.eigen,
             t.total
         );
+        if let Some(line) = memory_summary(&sol.memory) {
+            say!("{line}");
+        }
         if let Some(p) = sol.prestress {
             say!(
                 "prestress: tip displacement ({:.4e}, {:.4e}, {:.4e}) m; root tension {:.1} N (beam estimate {:.1} N)",
@@ -173,4 +184,23 @@ fn write_modal_file(path: &Path, model: &control::ModalModel) -> Result<(), Roto
 
 fn spinner_stage(spinner: &crate::progress::Stages, message: &str) {
     fe_blade::Progress::stage(spinner, message);
+}
+
+/// The memory figures of a solution in one line: the estimate made before the factorization
+/// and the measured peak, both over the resident size at the model's build (the estimate's
+/// basis), when known.
+fn memory_summary(m: &fe_blade::solution::MemoryReport) -> Option<String> {
+    let gib = |b: u64| format!("{:.2} GiB", b as f64 / (1u64 << 30) as f64);
+    let above = match (m.measured_peak_bytes, m.baseline_resident_bytes) {
+        (Some(p), Some(b)) => Some(p.saturating_sub(b)),
+        _ => None,
+    };
+    match (m.memory_estimate_bytes, above) {
+        (None, None) => None,
+        (e, a) => Some(format!(
+            "memory: estimated {}, measured {} (peak over the resident size at build)",
+            e.map_or_else(|| "-".into(), gib),
+            a.map_or_else(|| "-".into(), gib)
+        )),
+    }
 }
