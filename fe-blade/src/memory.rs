@@ -14,7 +14,12 @@
 //!   [`fe_eigen::basis_size`]) and, rotating, the prestress matrices (M_Ω, the stiffened
 //!   pencil, K_σ and K_Ω). The peak is the largest of the phases:
 //!   - eigen: model + L + V + Z + max(factorization transients + the Ritz candidates at
-//!     the Sturm check, the block-step temporaries + solve workspace);
+//!     the Sturm check, the block-step temporaries + solve workspace). The Sturm phase is
+//!     counted as an f64 factorization in the freed eigen factor's place: the default f32
+//!     count (`fe_eigen::sturm`) needs less (half the factor, an f32 workspace, the values
+//!     in f64 and f32, a few power-iteration vectors), but falls back to the f64
+//!     factorization automatically when its certificate fails, and the estimate must hold
+//!     then too;
 //!   - prestress (rotating): model + M_Ω + (K + K_σ, M_Ω) pencil + factorization peak;
 //!   - rotating matrices (rotating): model + M_Ω + K_σ + K_Ω.
 //!
@@ -163,7 +168,8 @@ impl MemoryEstimate {
         let (p, ncv, t) = (p as u128, ncv as u128, n_modes as u128);
         let basis = n.saturating_mul(ncv).saturating_mul(2 * WORD);
         let transients = (f.values as u128).saturating_add(f.workspace as u128);
-        // At the Sturm check: a fresh factorization beside the basis and the candidates X.
+        // At the Sturm check: a fresh f64 factorization beside the basis and the candidates X
+        // (the f32 count's own need is smaller; this is its f64 fallback's).
         let sturm = transients.saturating_add(n.saturating_mul(t).saturating_mul(WORD));
         // In a block step: W, MW, the CholQR2 copies and the row-major product buffers
         // (eight n × p blocks) and faer's solve workspace.

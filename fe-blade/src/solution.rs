@@ -85,6 +85,28 @@ pub struct SolverReport {
     pub factor_seconds: f64,
     /// Seconds of the Sturm-check factorization.
     pub sturm_seconds: f64,
+    /// Scalar of the factorization whose inertia gave the count: "single" (f32 LDLᵀ accepted
+    /// by the contraction estimate) or "double" (see `fe_eigen::sturm`).
+    pub sturm_precision: String,
+    /// The a-posteriori estimate q of the spectral radius of F⁻¹A − I of the f32 count (None
+    /// when no f32 factor was made); the f32 count is accepted when q ≤ 0.25.
+    pub sturm_contraction: Option<f64>,
+    /// Relative gap |λ_next − λ_top| / |λ_top| from the largest eigenvalue to the next Ritz
+    /// value (None: no Ritz value above); an f32 count is made in its middle, an f64 one at
+    /// the 1e-6 margin.
+    pub sturm_relative_gap: Option<f64>,
+    /// Why an f32 count was replaced by the f64 one ("contraction", "singular-single",
+    /// "check-failed"), if it was.
+    pub sturm_fallback: Option<String>,
+    /// The last power step's growth: the estimate of the spectral radius of F⁻¹A − I
+    /// itself (None when no f32 factor was made).
+    pub sturm_radius: Option<f64>,
+    /// Seconds of the f32 factorization (part of `sturm_seconds`).
+    pub sturm_single_seconds: f64,
+    /// Seconds of the contraction estimate (part of `sturm_seconds`).
+    pub sturm_estimate_seconds: f64,
+    /// Seconds of the f64 factorization (part of `sturm_seconds`).
+    pub sturm_double_seconds: f64,
     /// Floating-point operations of one numeric factorization.
     pub factor_flops: f64,
     /// Bytes of the numeric factor.

@@ -18,6 +18,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::traits::RealField;
 use faer::{Conj, Mat, MatMut, Par, Side, Spec};
 
 use crate::error::EigenError;
@@ -109,6 +110,54 @@ impl FactorizationBytes {
     /// The peak while factorizing: factor + values + workspace.
     pub fn peak(&self) -> usize {
         self.factor + self.values + self.workspace
+    }
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f64 {}
+    impl Sealed for f32 {}
+}
+
+/// The scalar of a numeric factorization: `f64` (the shift-invert operator, and the default
+/// everywhere) or `f32` (a Sturm count at half the factor's bytes and about half its time;
+/// its inertia is trusted only after the a-posteriori check of [`crate::sturm`]).
+///
+/// K − σM is always formed in f64 and rounded once per entry to the factor's scalar.
+pub trait FactorScalar: RealField + Copy + sealed::Sealed {
+    /// "double" or "single", for reports.
+    const NAME: &'static str;
+    /// Rounds an f64 to this scalar (round to nearest).
+    fn from_f64(x: f64) -> Self;
+    /// Widens this scalar to f64 (exact).
+    fn to_f64(self) -> f64;
+    /// Converts a vector of f64 values, reusing the allocation when this scalar is f64.
+    fn from_f64_vec(v: Vec<f64>) -> Vec<Self>;
+}
+
+impl FactorScalar for f64 {
+    const NAME: &'static str = "double";
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    fn to_f64(self) -> f64 {
+        self
+    }
+    fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
+        v
+    }
+}
+
+impl FactorScalar for f32 {
+    const NAME: &'static str = "single";
+    fn from_f64(x: f64) -> Self {
+        x as f32
+    }
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
+        v.into_iter().map(|x| x as f32).collect()
     }
 }
 
@@ -348,14 +397,23 @@ impl PencilSymbolic {
     /// union pattern and faer's workspace (a permuted copy of that matrix and the largest
     /// supernodal update), exactly as faer computes its requirement.
     pub fn factorization_bytes(&self) -> FactorizationBytes {
-        let params: Spec<LdltParams, f64> = Default::default();
+        self.factorization_bytes_as::<f64>()
+    }
+
+    /// Like [`Self::factorization_bytes`] for a factorization in scalar `T`
+    /// ([`Self::factorize_as`]): the factor and faer's workspace in `T`; the values of K − σM
+    /// in f64 plus, for f32, their rounded copy (both live while it is made).
+    pub fn factorization_bytes_as<T: FactorScalar>(&self) -> FactorizationBytes {
+        let params: Spec<LdltParams, T> = Default::default();
         let workspace = self
             .symbolic
-            .factorize_numeric_ldlt_scratch::<f64>(par_of(self.options.parallel), params)
+            .factorize_numeric_ldlt_scratch::<T>(par_of(self.options.parallel), params)
             .size_bytes();
+        let t = std::mem::size_of::<T>();
+        let f = std::mem::size_of::<f64>();
         FactorizationBytes {
-            factor: self.stats.factor_bytes,
-            values: std::mem::size_of::<f64>() * self.row_idx.len(),
+            factor: self.symbolic.len_val() * t,
+            values: self.row_idx.len() * if t == f { f } else { f + t },
             workspace,
         }
     }
@@ -422,6 +480,20 @@ impl PencilSymbolic {
         pencil: &SymmetricPencil,
         sigma: f64,
     ) -> Result<ShiftedFactor<'_>, EigenError> {
+        self.factorize_as::<f64>(pencil, sigma)
+    }
+
+    /// [`Self::factorize`] in scalar `T`: K − σM is formed in f64, rounded entrywise to `T`
+    /// and factorized in `T` on the same symbolic analysis. With `T = f32` the factor takes
+    /// half the bytes; it is the exact LDLᵀ of no matrix in particular, only of some
+    /// F = K − σM + E with E of the order of f32 rounding — see [`crate::sturm`] for when its
+    /// inertia may be taken for that of K − σM. The same errors as [`Self::factorize`]
+    /// (the pivot tolerance applies relative to the f64 diagonal).
+    pub fn factorize_as<T: FactorScalar>(
+        &self,
+        pencil: &SymmetricPencil,
+        sigma: f64,
+    ) -> Result<ShiftedFactor<'_, T>, EigenError> {
         if !sigma.is_finite() {
             return Err(EigenError::NonFinite {
                 field: "shift".into(),
@@ -456,6 +528,7 @@ impl PencilSymbolic {
             .map(|&d| values[d].abs())
             .fold(0.0, f64::max);
         let threshold = self.options.pivot_tolerance * diag_scale;
+        let values = T::from_f64_vec(values);
         let a = SparseColMatRef::new(
             SymbolicSparseColMatRef::new_checked(
                 self.n,
@@ -467,11 +540,11 @@ impl PencilSymbolic {
             &values,
         );
         let par = par_of(self.options.parallel);
-        let params: Spec<LdltParams, f64> = Default::default();
-        let mut l_values = vec![0.0; self.symbolic.len_val()];
+        let params: Spec<LdltParams, T> = Default::default();
+        let mut l_values = vec![T::from_f64(0.0); self.symbolic.len_val()];
         let req = self
             .symbolic
-            .factorize_numeric_ldlt_scratch::<f64>(par, params);
+            .factorize_numeric_ldlt_scratch::<T>(par, params);
         let mut mem = MemBuffer::try_new(req)
             .map_err(|_| EigenError::Factorization("out of memory for LDL^T workspace".into()))?;
         let stack = MemStack::new(&mut mem);
@@ -484,6 +557,8 @@ impl PencilSymbolic {
             stack,
             params,
         );
+        drop(mem);
+        drop(values);
         if let Err(faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index }) = result {
             // faer's simplicial kernel reports the 1-based column, the supernodal one 0-based.
             let index = match self.symbolic.raw() {
@@ -581,7 +656,7 @@ fn column_counts(symbolic: &SymbolicCholesky<usize>) -> (usize, f64, usize, &'st
 }
 
 // The pivots d_j (in permuted order) stored on the diagonal of faer's LDLᵀ factor.
-fn diagonal_of_d(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Vec<f64> {
+fn diagonal_of_d<T: FactorScalar>(symbolic: &SymbolicCholesky<usize>, values: &[T]) -> Vec<f64> {
     let n = symbolic.nrows();
     let mut d = vec![0.0; n];
     match symbolic.raw() {
@@ -593,7 +668,7 @@ fn diagonal_of_d(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Vec<f64>
                 let base = s.col_ptr_for_val()[k];
                 for j in 0..ncols {
                     // column-major block nrows × ncols; diagonal (j, j)
-                    d[start + j] = values[base + j * nrows + j];
+                    d[start + j] = values[base + j * nrows + j].to_f64();
                 }
             }
         }
@@ -603,7 +678,7 @@ fn diagonal_of_d(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Vec<f64>
             for j in 0..n {
                 for p in cp[j]..cp[j + 1] {
                     if ri[p] == j {
-                        d[j] = values[p];
+                        d[j] = values[p].to_f64();
                     }
                 }
             }
@@ -612,17 +687,18 @@ fn diagonal_of_d(symbolic: &SymbolicCholesky<usize>, values: &[f64]) -> Vec<f64>
     d
 }
 
-/// A numeric factorization K − σM = P L D Lᵀ Pᵀ, borrowing its [`PencilSymbolic`].
+/// A numeric factorization K − σM = P L D Lᵀ Pᵀ in scalar `T` (f64 unless made by
+/// [`PencilSymbolic::factorize_as`]), borrowing its [`PencilSymbolic`].
 #[derive(Debug)]
-pub struct ShiftedFactor<'a> {
+pub struct ShiftedFactor<'a, T = f64> {
     symbolic: &'a PencilSymbolic,
-    l_values: Vec<f64>,
+    l_values: Vec<T>,
     sigma: f64,
     inertia: Inertia,
     numeric_seconds: f64,
 }
 
-impl ShiftedFactor<'_> {
+impl<T: FactorScalar> ShiftedFactor<'_, T> {
     /// The shift σ.
     pub fn shift(&self) -> f64 {
         self.sigma
@@ -645,7 +721,7 @@ impl ShiftedFactor<'_> {
 
     /// Solves (K − σM) X = B in place for all columns of `rhs` at once (block solve: one pass
     /// over L for all right-hand sides).
-    pub fn solve_in_place(&self, rhs: MatMut<'_, f64>) -> Result<(), EigenError> {
+    pub fn solve_in_place(&self, rhs: MatMut<'_, T>) -> Result<(), EigenError> {
         if rhs.nrows() != self.symbolic.n {
             return Err(EigenError::DimensionMismatch {
                 field: "rhs.nrows()",
@@ -657,7 +733,7 @@ impl ShiftedFactor<'_> {
         let req = self
             .symbolic
             .symbolic
-            .solve_in_place_scratch::<f64>(rhs.ncols(), par);
+            .solve_in_place_scratch::<T>(rhs.ncols(), par);
         let mut mem = MemBuffer::try_new(req)
             .map_err(|_| EigenError::Factorization("out of memory for solve workspace".into()))?;
         let stack = MemStack::new(&mut mem);
@@ -670,6 +746,13 @@ impl ShiftedFactor<'_> {
         Ok(())
     }
 
+    /// Bytes of the factor's values.
+    pub fn factor_bytes(&self) -> usize {
+        self.l_values.len() * std::mem::size_of::<T>()
+    }
+}
+
+impl ShiftedFactor<'_> {
     /// Solves (K − σM) x = b for one right-hand side.
     pub fn solve(&self, b: &[f64]) -> Result<Vec<f64>, EigenError> {
         let mut x = Mat::from_fn(b.len(), 1, |i, _| b[i]);

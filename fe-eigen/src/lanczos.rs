@@ -25,7 +25,9 @@ use faer::{Accum, Mat, Par, Side};
 use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
-use crate::sturm::{SturmCheck, check_band, check_interval};
+use crate::sturm::{
+    SturmCheck, SturmCount, SturmCountOptions, check_band_certified, check_interval_certified,
+};
 
 /// Which eigenvalues are wanted relative to the shift σ.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -76,6 +78,11 @@ pub struct LanczosOptions {
     /// false the incomplete solution is returned as `Ok` with `sturm.passed == false` (then
     /// [`SturmCheck::ensure_passed`] gives the same error on demand).
     pub require_sturm: bool,
+    /// Precision and certificate of the Sturm count (default f64; with
+    /// [`crate::sturm::SturmPrecision::Single`] an f32 LDLᵀ in the middle of the gap above the
+    /// band, accepted when the contraction estimate q ≤ 0.25, else the f64 one; see
+    /// [`crate::sturm`]).
+    pub sturm_count: SturmCountOptions,
 }
 
 impl Default for LanczosOptions {
@@ -93,6 +100,7 @@ impl Default for LanczosOptions {
             sturm_relative_margin: 1e-6,
             sturm_recoveries: 3,
             require_sturm: true,
+            sturm_count: SturmCountOptions::default(),
         }
     }
 }
@@ -120,6 +128,8 @@ pub struct LanczosStats {
     pub solve_seconds: f64,
     /// Seconds in the Sturm check factorizations.
     pub sturm_seconds: f64,
+    /// How the last Sturm check counted: precision, q, gap, fallback, seconds.
+    pub sturm_count: SturmCount,
     /// Total seconds of the Lanczos run (excluding symbolic analysis).
     pub total_seconds: f64,
 }
@@ -752,6 +762,7 @@ fn validate(options: &LanczosOptions, n: usize) -> Result<(), EigenError> {
             "at least 1".into(),
         );
     }
+    options.sturm_count.validate()?;
     if !(options.sturm_relative_margin.is_finite() && options.sturm_relative_margin > 0.0) {
         return bad(
             "LanczosOptions::sturm_relative_margin",
@@ -832,6 +843,7 @@ pub fn solve_pencil(
             factor_seconds,
             solve_seconds: 0.0,
             sturm_seconds: 0.0,
+            sturm_count: SturmCount::double(),
             total_seconds: 0.0,
         },
     };
@@ -875,27 +887,40 @@ pub fn solve_pencil(
             let known: Vec<f64> = (0..target).map(|j| cand.values[j]).collect();
             let top = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             kr.factor = None;
-            let sturm = match options.wanted {
-                Wanted::LowestAbove => check_band(
+            // every Ritz value λ = σ + 1/θ: the next one above (below) the band places the
+            // count shift in the middle of the gap
+            let estimates: Vec<f64> = ritz
+                .theta
+                .iter()
+                .filter(|t| **t != 0.0)
+                .map(|t| sigma + 1.0 / t)
+                .collect();
+            let (sturm, count) = match options.wanted {
+                Wanted::LowestAbove => check_band_certified(
                     symbolic,
                     pencil,
                     sigma,
                     count_below_shift,
                     top,
                     &known,
+                    &estimates,
                     sigma,
                     options.sturm_relative_margin,
+                    &options.sturm_count,
                 )?,
-                Wanted::Nearest => check_interval(
+                Wanted::Nearest => check_interval_certified(
                     symbolic,
                     pencil,
                     values.iter().copied().fold(f64::INFINITY, f64::min),
                     top,
                     &known,
+                    &estimates,
                     sigma,
                     options.sturm_relative_margin,
+                    &options.sturm_count,
                 )?,
             };
+            kr.stats.sturm_count = count;
             kr.stats.sturm_seconds += ts.elapsed().as_secs_f64();
             let missing = sturm.count_below.saturating_sub(sturm.found_below);
             if !sturm.passed

@@ -58,7 +58,7 @@ pub mod slepc;
 pub mod sturm;
 
 pub use error::EigenError;
-pub use factor::{FactorOptions, FactorizationBytes, PencilSymbolic, ShiftedFactor};
+pub use factor::{FactorOptions, FactorScalar, FactorizationBytes, PencilSymbolic, ShiftedFactor};
 pub use lanczos::{EigenSolution, LanczosOptions, Wanted, basis_size, solve, solve_pencil};
 pub use ordering::Ordering;
 pub use pencil::{CscPattern, SymmetricCsc, SymmetricPencil};

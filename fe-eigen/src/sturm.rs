@@ -3,9 +3,61 @@
 //! definite). Counting them at a shift just above the largest returned eigenvalue proves that
 //! no eigenvalue in the band was missed (Bathe, *Finite Element Procedures*, §11.4.3; Grimes,
 //! Lewis & Simon 1994).
+//!
+//! # The count in single precision
+//!
+//! The count needs only the signs of the pivots, so on request ([`SturmPrecision::Single`])
+//! it is made from an f32 LDLᵀ on the same symbolic analysis: half the bytes of the f64
+//! factor and, on the fine blade mesh, less than half its time.
+//!
+//! Let A = K − σ_S M (formed in f64) and F = A + E the matrix whose exact LDLᵀ the f32 factor
+//! is (E: the rounding of A's entries and the factorization's backward error). If A + tE is
+//! nonsingular for every t ∈ [0, 1], the inertia of F equals that of A (the eigenvalues of
+//! A + tE move continuously and none crosses zero). For t < 1, A + tE = F − (1 − t)E =
+//! F(I − (1 − t)F⁻¹E) is singular only if F⁻¹E = I − F⁻¹A has the real eigenvalue
+//! 1/(1 − t) ≥ 1; so the inertia is preserved when the spectral radius q of F⁻¹A − I is
+//! below 1 (in norms: ‖A⁻¹E‖ ≤ q/(1 − q) < 1 needs q < 1/2). The accepted q ≤ 0.25 leaves a
+//! factor 4 (2 in norms) for the estimate falling short. (q is also the contraction factor of
+//! mixed-precision iterative refinement with F as the preconditioner of A.)
+//!
+//! q is **estimated, not bounded**: [`contraction_estimate`] runs a few steps of the power
+//! iteration x ← F⁻¹(A x) − x from random vectors (f32 solves with F, f64 products with A)
+//! and takes the largest growth ‖x_{k+1}‖/‖x_k‖ seen. Each ratio is (up to the f32 rounding
+//! of A x) a lower bound of ‖F⁻¹A − I‖₂ (itself an upper bound of the spectral radius); the
+//! iteration converges to the spectral radius ([`SturmCount::radius`] is the last step's
+//! growth), with a transient that may peak above it (on the medium blade mesh the steps grew
+//! by 0.03, 0.15, 0.05, 0.05); the maximum is kept. The f32 count is accepted only when the
+//! estimate is at most [`SturmCountOptions::max_contraction`] (default 0.25). Otherwise, or
+//! when the f32 factorization meets a zero or non-finite pivot, or when the f32 count does
+//! not match the known eigenvalues, the count is redone with the f64 factorization (the f32
+//! factor is freed first) and [`SturmCount::fallback`] says why. The f64 count is what this
+//! module did before; it rests on the backward stability of LDLᵀ like every inertia
+//! computation.
+//!
+//! The margin the f32 count needs is a gap: [`check_band_certified`] places the check shift
+//! in the middle of the gap between the largest computed eigenvalue and the next Ritz value
+//! above it (a Rayleigh-Ritz value over a subspace is an upper bound of the eigenvalue of its
+//! rank, so the true next eigenvalue lies at or below the estimate) and falls back to the
+//! tight [`sturm_margin`] rule when no estimate lies above.
+//!
+//! # Measured on the blade: why the default is f64
+//!
+//! On the Bo 105 blade (`rotorfe modes --solver fe --omega 0`, 20 modes, the shift in the
+//! middle of a 22-24 % gap) the estimate is q ≈ 0.15 at the medium mesh (55,296 DOFs;
+//! accepted) but q ≈ 0.84 at the fine mesh (212,706 DOFs; the dominant eigenvalue of
+//! F⁻¹A − I is real and positive, ≈ +0.835, so the f32 inertia is probably right, but that
+//! is no certificate), so there every f32 count would be followed by the f64 one. The f32
+//! rounding of K's entries perturbs the lowest eigenvalues of a slender clamped structure by
+//! about ε₃₂ · (element stiffness / modal stiffness), which grows as the mesh is refined.
+//! [`SturmPrecision::Double`] is therefore the default; ask for [`SturmPrecision::Single`]
+//! on coarse or well-conditioned problems (`benches/results/sturm-f32.md` has the figures).
+
+use std::time::Instant;
+
+use faer::Mat;
 
 use crate::error::EigenError;
-use crate::factor::PencilSymbolic;
+use crate::factor::{FactorScalar, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
 
 /// Outcome of a Sturm-sequence check of a set of computed eigenvalues lying in
@@ -48,6 +100,333 @@ impl SturmCheck {
     }
 }
 
+/// The scalar of the Sturm count's LDLᵀ.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum SturmPrecision {
+    /// f32 LDLᵀ with the a-posteriori contraction check and automatic f64 fallback
+    /// (see the [module documentation](self)).
+    Single,
+    /// f64 LDLᵀ (no estimate needed; the default, see the [module documentation](self)).
+    #[default]
+    Double,
+}
+
+impl SturmPrecision {
+    /// "single" or "double".
+    pub fn name(&self) -> &'static str {
+        match self {
+            SturmPrecision::Single => "single",
+            SturmPrecision::Double => "double",
+        }
+    }
+}
+
+/// Options of a certified Sturm count ([`certified_count`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SturmCountOptions {
+    /// Precision asked for (default [`SturmPrecision::Double`]: on the fine blade mesh the f32
+    /// certificate fails, see the [module documentation](self)).
+    pub precision: SturmPrecision,
+    /// Largest accepted estimate q of the spectral radius of F⁻¹A − I (default 0.25; must lie
+    /// in (0, 0.5) so that also the norm argument q/(1 − q) < 1 holds).
+    pub max_contraction: f64,
+    /// Power-iteration steps of the estimate (default 4, at least 1).
+    pub power_steps: usize,
+    /// Random start vectors of the estimate, iterated as one block (default 2, at least 1).
+    pub power_vectors: usize,
+    /// Seed of the start vectors.
+    pub seed: u64,
+}
+
+impl Default for SturmCountOptions {
+    fn default() -> Self {
+        Self {
+            precision: SturmPrecision::Double,
+            max_contraction: 0.25,
+            power_steps: 4,
+            power_vectors: 2,
+            seed: 0x57A7_F32C,
+        }
+    }
+}
+
+impl SturmCountOptions {
+    /// Checks the fields (typed error naming the field).
+    pub fn validate(&self) -> Result<(), EigenError> {
+        if !(self.max_contraction > 0.0 && self.max_contraction < 0.5) {
+            return Err(EigenError::InvalidOption {
+                field: "SturmCountOptions::max_contraction",
+                value: self.max_contraction.to_string(),
+                expected: "a number in (0, 0.5)".into(),
+            });
+        }
+        for (field, v) in [
+            ("SturmCountOptions::power_steps", self.power_steps),
+            ("SturmCountOptions::power_vectors", self.power_vectors),
+        ] {
+            if v == 0 {
+                return Err(EigenError::InvalidOption {
+                    field,
+                    value: "0".into(),
+                    expected: "at least 1".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Why a single-precision Sturm count was replaced by the f64 one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SturmFallback {
+    /// The contraction estimate q exceeded [`SturmCountOptions::max_contraction`] (the shift
+    /// is too close to an eigenvalue for f32, or the pencil too ill-conditioned).
+    Contraction,
+    /// The f32 factorization met a zero, tiny or non-finite pivot.
+    SingularSingle,
+    /// The f32 count did not match the known eigenvalues; the f64 count decides.
+    CheckFailed,
+}
+
+impl SturmFallback {
+    /// "contraction", "singular-single" or "check-failed".
+    pub fn name(&self) -> &'static str {
+        match self {
+            SturmFallback::Contraction => "contraction",
+            SturmFallback::SingularSingle => "singular-single",
+            SturmFallback::CheckFailed => "check-failed",
+        }
+    }
+}
+
+/// How a Sturm count was made: precision, certificate, shift placement and seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SturmCount {
+    /// The precision asked for.
+    pub requested: SturmPrecision,
+    /// The precision of the factorization whose inertia is reported.
+    pub precision: SturmPrecision,
+    /// The estimate q ([`Contraction::max`]) of the spectral radius of F⁻¹A − I (None when
+    /// no f32 factor was made).
+    pub contraction: Option<f64>,
+    /// The last power step's growth, the estimate of the spectral radius itself (None when
+    /// no f32 factor was made; see [`Contraction::radius`]).
+    pub radius: Option<f64>,
+    /// Why the f32 count was replaced, if it was.
+    pub fallback: Option<SturmFallback>,
+    /// The nearest estimate of an eigenvalue beyond the band's edge (None: no estimate lay
+    /// beyond the [`sturm_margin`]).
+    pub next_estimate: Option<f64>,
+    /// The shift is in the middle of the gap to `next_estimate` (an f32 count was asked for
+    /// and an estimate existed); false: the [`sturm_margin`] rule placed it, as for every
+    /// f64 count, which needs no gap.
+    pub mid_gap: bool,
+    /// The gap from the band's edge to `next_estimate`, relative to the edge:
+    /// |λ_next − λ_edge| / |λ_edge| (smallest over both ends of an interval).
+    pub relative_gap: Option<f64>,
+    /// Seconds of the f32 factorizations.
+    pub single_seconds: f64,
+    /// Seconds of the contraction estimates.
+    pub estimate_seconds: f64,
+    /// Seconds of the f64 factorizations.
+    pub double_seconds: f64,
+}
+
+impl SturmCount {
+    fn new(requested: SturmPrecision) -> Self {
+        Self {
+            requested,
+            precision: requested,
+            contraction: None,
+            radius: None,
+            fallback: None,
+            next_estimate: None,
+            mid_gap: false,
+            relative_gap: None,
+            single_seconds: 0.0,
+            estimate_seconds: 0.0,
+            double_seconds: 0.0,
+        }
+    }
+
+    /// The record of a count made the old way: f64, no estimate.
+    pub fn double() -> Self {
+        Self::new(SturmPrecision::Double)
+    }
+
+    // Both ends of an interval: the weaker certificate of the two, seconds added.
+    fn merge(self, other: Self) -> Self {
+        let max = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(x), Some(y)) => Some(x.max(y)),
+            (x, y) => x.or(y),
+        };
+        let min = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(x), Some(y)) => Some(x.min(y)),
+            (x, y) => x.or(y),
+        };
+        Self {
+            requested: self.requested,
+            precision: if self.precision == SturmPrecision::Double
+                || other.precision == SturmPrecision::Double
+            {
+                SturmPrecision::Double
+            } else {
+                SturmPrecision::Single
+            },
+            contraction: max(self.contraction, other.contraction),
+            radius: max(self.radius, other.radius),
+            fallback: self.fallback.or(other.fallback),
+            next_estimate: other.next_estimate.or(self.next_estimate),
+            mid_gap: self.mid_gap && other.mid_gap,
+            relative_gap: min(self.relative_gap, other.relative_gap),
+            single_seconds: self.single_seconds + other.single_seconds,
+            estimate_seconds: self.estimate_seconds + other.estimate_seconds,
+            double_seconds: self.double_seconds + other.double_seconds,
+        }
+    }
+}
+
+// xorshift64* uniform numbers in [-1, 1) for the start vectors.
+struct Xorshift(u64);
+impl Xorshift {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let z = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// What [`contraction_estimate`] measured.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contraction {
+    /// The largest column growth ‖x_{k+1}‖₂/‖x_k‖₂ over all steps: the estimate q that
+    /// decides (it is at least as large as `radius`).
+    pub max: f64,
+    /// The largest column growth of the last step: the power iteration's estimate of the
+    /// spectral radius itself (for reports; smaller than `max` when the iteration's transient
+    /// peaks, as on non-normal F⁻¹A − I).
+    pub radius: f64,
+}
+
+/// An estimate of the spectral radius q of F⁻¹A − I, A = K − σM with σ = `factor.shift()`
+/// and F the matrix `factor` factorizes exactly: `steps` steps of the block power iteration
+/// X ← F⁻¹(A X) − X from `vectors` random columns (solves in the factor's scalar, products
+/// with A in f64), returning the largest column growth ‖x_{k+1}‖₂/‖x_k‖₂ seen and that of the
+/// last step.
+///
+/// An a-posteriori **estimate**, not a bound: in exact arithmetic each ratio is a lower
+/// bound of ‖F⁻¹A − I‖₂ (which bounds the spectral radius from above); in floating point
+/// each step also rounds A x to the factor's scalar before the solve, which adds a term of
+/// the size of the rounding of A's entries and so errs on the high side (by up to about 2×
+/// on the tests' 1D Laplacian). See the [module documentation](self) for why it serves and
+/// what happens when it is large.
+pub fn contraction_estimate<T: FactorScalar>(
+    factor: &ShiftedFactor<'_, T>,
+    pencil: &SymmetricPencil,
+    steps: usize,
+    vectors: usize,
+    seed: u64,
+) -> Result<Contraction, EigenError> {
+    let n = pencil.n();
+    let sigma = factor.shift();
+    let b = vectors.max(1);
+    let mut rng = Xorshift(seed | 1);
+    let mut x = Mat::<f64>::from_fn(n, b, |_, _| rng.next());
+    let normalize = |x: &mut Mat<f64>| {
+        for j in 0..x.ncols() {
+            let c = x.col_as_slice_mut(j);
+            let norm = c.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if norm > 0.0 {
+                c.iter_mut().for_each(|v| *v /= norm);
+            }
+        }
+    };
+    normalize(&mut x);
+    let mut kx = Mat::<f64>::zeros(n, b);
+    let mut mx = Mat::<f64>::zeros(n, b);
+    let mut out = Contraction {
+        max: 0.0,
+        radius: 0.0,
+    };
+    for _ in 0..steps.max(1) {
+        pencil.k().mul_mat(&x, &mut kx)?;
+        pencil.m().mul_mat(&x, &mut mx)?;
+        let mut r = Mat::<T>::from_fn(n, b, |i, j| T::from_f64(kx[(i, j)] - sigma * mx[(i, j)]));
+        factor.solve_in_place(r.as_mut())?;
+        out.radius = 0.0;
+        for j in 0..b {
+            let xc = x.col_as_slice_mut(j);
+            let mut norm2 = 0.0;
+            for (i, xi) in xc.iter_mut().enumerate() {
+                let y = r[(i, j)].to_f64() - *xi;
+                norm2 += y * y;
+                *xi = y;
+            }
+            // x_k had unit norm
+            let ratio = norm2.sqrt();
+            if !ratio.is_finite() {
+                return Ok(Contraction {
+                    max: f64::INFINITY,
+                    radius: f64::INFINITY,
+                });
+            }
+            out.max = out.max.max(ratio);
+            out.radius = out.radius.max(ratio);
+        }
+        normalize(&mut x);
+    }
+    Ok(out)
+}
+
+/// Number of eigenvalues of the pencil below `shift` in the precision of `options`, with the
+/// automatic f64 fallback of the [module documentation](self): returns the count and how it
+/// was made.
+pub fn certified_count(
+    symbolic: &PencilSymbolic,
+    pencil: &SymmetricPencil,
+    shift: f64,
+    options: &SturmCountOptions,
+) -> Result<(usize, SturmCount), EigenError> {
+    options.validate()?;
+    let mut report = SturmCount::new(options.precision);
+    if options.precision == SturmPrecision::Single {
+        let t = Instant::now();
+        let single = symbolic.factorize_as::<f32>(pencil, shift);
+        report.single_seconds += t.elapsed().as_secs_f64();
+        match single {
+            Ok(f) => {
+                let t = Instant::now();
+                let q = contraction_estimate(
+                    &f,
+                    pencil,
+                    options.power_steps,
+                    options.power_vectors,
+                    options.seed,
+                )?;
+                report.estimate_seconds += t.elapsed().as_secs_f64();
+                report.contraction = Some(q.max);
+                report.radius = Some(q.radius);
+                if q.max <= options.max_contraction {
+                    return Ok((f.inertia().negative, report));
+                }
+                report.fallback = Some(SturmFallback::Contraction);
+            }
+            Err(EigenError::SingularShift { .. }) => {
+                report.fallback = Some(SturmFallback::SingularSingle);
+            }
+            Err(e) => return Err(e),
+        }
+        // the f32 factor is dropped here, before the f64 one is made
+    }
+    report.precision = SturmPrecision::Double;
+    let t = Instant::now();
+    let count = count_below(symbolic, pencil, shift)?;
+    report.double_seconds += t.elapsed().as_secs_f64();
+    Ok((count, report))
+}
+
 /// Number of eigenvalues of the pencil below `shift`: the negative pivots of the LDLᵀ of
 /// K − shift·M (one numeric factorization reusing `symbolic`).
 pub fn count_below(
@@ -58,21 +437,23 @@ pub fn count_below(
     Ok(symbolic.factorize(pencil, shift)?.inertia().negative)
 }
 
-/// Like [`count_below`] but moves the shift outward (away from `anchor`) by ×10 larger
-/// margins, up to 8 times, if it lands numerically on an eigenvalue. Returns (shift, count).
+/// Like [`certified_count`] but moves the shift outward (away from `anchor`) by ×10 larger
+/// margins, up to 8 times, if it lands numerically on an eigenvalue. Returns (shift, count,
+/// how it was counted).
 fn count_with_retry(
     symbolic: &PencilSymbolic,
     pencil: &SymmetricPencil,
     anchor: f64,
     direction: f64,
     margin: f64,
-) -> Result<(f64, usize), EigenError> {
+    options: &SturmCountOptions,
+) -> Result<(f64, usize, SturmCount), EigenError> {
     let mut margin = margin;
     let mut last_err = None;
     for _ in 0..8 {
         let shift = anchor + direction * margin;
-        match count_below(symbolic, pencil, shift) {
-            Ok(c) => return Ok((shift, c)),
+        match certified_count(symbolic, pencil, shift, options) {
+            Ok((c, report)) => return Ok((shift, c, report)),
             Err(e @ EigenError::SingularShift { .. }) => {
                 last_err = Some(e);
                 margin *= 10.0;
@@ -83,6 +464,50 @@ fn count_with_retry(
     Err(last_err.unwrap_or(EigenError::Factorization(
         "Sturm shift retries exhausted".into(),
     )))
+}
+
+/// Places a count shift beyond the band's `edge` (above it for `direction` = +1, below for
+/// −1) and counts there: for an f32 count, in the middle of the gap to the nearest of
+/// `estimates` beyond `edge` by more than the [`sturm_margin`]; for an f64 count, or with no
+/// such estimate, or when the middle lands on an eigenvalue, by the margin rule of
+/// [`count_with_retry`]. The gap is reported either way.
+#[allow(clippy::too_many_arguments)]
+fn place_and_count(
+    symbolic: &PencilSymbolic,
+    pencil: &SymmetricPencil,
+    edge: f64,
+    direction: f64,
+    estimates: &[f64],
+    sigma: f64,
+    relative_margin: f64,
+    options: &SturmCountOptions,
+) -> Result<(f64, usize, SturmCount), EigenError> {
+    let margin = sturm_margin(edge, sigma, relative_margin, pencil);
+    let next = estimates
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite() && direction * (v - edge) > margin)
+        .min_by(|a, b| (direction * (a - edge)).total_cmp(&(direction * (b - edge))));
+    let relative_gap = next.map(|v| (v - edge).abs() / (margin / relative_margin));
+    let mut placed = None;
+    if let (Some(next), SturmPrecision::Single) = (next, options.precision) {
+        let shift = 0.5 * (edge + next);
+        match certified_count(symbolic, pencil, shift, options) {
+            Ok((count, mut report)) => {
+                report.mid_gap = true;
+                placed = Some((shift, count, report));
+            }
+            Err(EigenError::SingularShift { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    let (shift, count, mut report) = match placed {
+        Some(p) => p,
+        None => count_with_retry(symbolic, pencil, edge, direction, margin, options)?,
+    };
+    report.next_estimate = next;
+    report.relative_gap = relative_gap;
+    Ok((shift, count, report))
 }
 
 /// The margin used above (below) an eigenvalue λ for a Sturm shift:
@@ -105,7 +530,8 @@ pub fn sturm_margin(
 /// σ_top = `top` + [`sturm_margin`] and `count_below_lower` eigenvalues are known to lie below
 /// `lower_shift`: the count at σ_top must equal `count_below_lower` plus the number of
 /// `known` eigenvalues in [`lower_shift`, σ_top). (`known` may hold more than the returned
-/// ones, e.g. a converged copy of a multiple eigenvalue equal to `top`.)
+/// ones, e.g. a converged copy of a multiple eigenvalue equal to `top`.) The count is made in
+/// f64; [`check_band_certified`] is the same check with an optional f32 count.
 #[allow(clippy::too_many_arguments)]
 pub fn check_band(
     symbolic: &PencilSymbolic,
@@ -117,31 +543,84 @@ pub fn check_band(
     sigma: f64,
     relative_margin: f64,
 ) -> Result<SturmCheck, EigenError> {
+    check_band_certified(
+        symbolic,
+        pencil,
+        lower_shift,
+        count_below_lower,
+        top,
+        known,
+        &[],
+        sigma,
+        relative_margin,
+        &SturmCountOptions::default(),
+    )
+    .map(|(check, _)| check)
+}
+
+/// [`check_band`] counted in the precision of `options` with the automatic f64 fallback of
+/// the [module documentation](self). For an f32 count the shift σ_top is in the middle of
+/// the gap between `top` and the nearest of `estimates` above `top` + [`sturm_margin`] (e.g.
+/// the Ritz values of the Lanczos run: the next one above the band; the margin rule when
+/// there is none); an f64 count keeps the margin rule of [`check_band`] and only reports
+/// the gap. When an f32 count fails the check, the f64 count at the same shift decides
+/// ([`SturmFallback::CheckFailed`]). Returns the check and how its count was made.
+#[allow(clippy::too_many_arguments)]
+pub fn check_band_certified(
+    symbolic: &PencilSymbolic,
+    pencil: &SymmetricPencil,
+    lower_shift: f64,
+    count_below_lower: usize,
+    top: f64,
+    known: &[f64],
+    estimates: &[f64],
+    sigma: f64,
+    relative_margin: f64,
+    options: &SturmCountOptions,
+) -> Result<(SturmCheck, SturmCount), EigenError> {
     if !top.is_finite() {
         return Err(EigenError::NonFinite {
             field: "top".into(),
             value: top,
         });
     }
-    let margin = sturm_margin(top, sigma, relative_margin, pencil);
-    let (shift, count) = count_with_retry(symbolic, pencil, top, 1.0, margin)?;
+    let (shift, mut count, mut report) = place_and_count(
+        symbolic,
+        pencil,
+        top,
+        1.0,
+        estimates,
+        sigma,
+        relative_margin,
+        options,
+    )?;
     let found_below = count_below_lower
         + known
             .iter()
             .filter(|&&v| v >= lower_shift && v < shift)
             .count();
-    Ok(SturmCheck {
-        lower_shift,
-        count_below_lower,
-        shift,
-        count_below: count,
-        found_below,
-        passed: count == found_below,
-    })
+    if count != found_below && report.precision == SturmPrecision::Single {
+        let t = Instant::now();
+        count = count_below(symbolic, pencil, shift)?;
+        report.double_seconds += t.elapsed().as_secs_f64();
+        report.precision = SturmPrecision::Double;
+        report.fallback = Some(SturmFallback::CheckFailed);
+    }
+    Ok((
+        SturmCheck {
+            lower_shift,
+            count_below_lower,
+            shift,
+            count_below: count,
+            found_below,
+            passed: count == found_below,
+        },
+        report,
+    ))
 }
 
 /// Checks that no eigenvalue in [`bottom` − margin, `top` + margin) is missing from `known`
-/// (two extra factorizations). Used for eigenvalues nearest a shift inside the spectrum.
+/// (two extra factorizations, f64). Used for eigenvalues nearest a shift inside the spectrum.
 #[allow(clippy::too_many_arguments)]
 pub fn check_interval(
     symbolic: &PencilSymbolic,
@@ -152,22 +631,96 @@ pub fn check_interval(
     sigma: f64,
     relative_margin: f64,
 ) -> Result<SturmCheck, EigenError> {
+    check_interval_certified(
+        symbolic,
+        pencil,
+        bottom,
+        top,
+        known,
+        &[],
+        sigma,
+        relative_margin,
+        &SturmCountOptions::default(),
+    )
+    .map(|(check, _)| check)
+}
+
+/// [`check_interval`] with both counts made as in [`check_band_certified`] (for f32, in the
+/// gaps to the nearest `estimates` beyond `bottom` and `top`; when an f32-based check fails,
+/// both counts are redone in f64 at the same shifts). The report merges both counts: the
+/// larger q, the smaller gap, f64 if either end used it, the seconds summed.
+#[allow(clippy::too_many_arguments)]
+pub fn check_interval_certified(
+    symbolic: &PencilSymbolic,
+    pencil: &SymmetricPencil,
+    bottom: f64,
+    top: f64,
+    known: &[f64],
+    estimates: &[f64],
+    sigma: f64,
+    relative_margin: f64,
+    options: &SturmCountOptions,
+) -> Result<(SturmCheck, SturmCount), EigenError> {
     if !bottom.is_finite() {
         return Err(EigenError::NonFinite {
             field: "bottom".into(),
             value: bottom,
         });
     }
-    let margin = sturm_margin(bottom, sigma, relative_margin, pencil);
-    let (lower, count_lower) = count_with_retry(symbolic, pencil, bottom, -1.0, margin)?;
-    check_band(
+    let (lower, count_lower, low_report) = place_and_count(
+        symbolic,
+        pencil,
+        bottom,
+        -1.0,
+        estimates,
+        sigma,
+        relative_margin,
+        options,
+    )?;
+    // The upper count in the same precision; a failed check is recounted in f64 at both ends.
+    let (check, top_report) = check_band_certified(
         symbolic,
         pencil,
         lower,
         count_lower,
         top,
         known,
+        estimates,
         sigma,
         relative_margin,
-    )
+        options,
+    )?;
+    let mut report = low_report.merge(top_report);
+    if check.passed || low_report.precision == SturmPrecision::Double {
+        return Ok((check, report));
+    }
+    let t = Instant::now();
+    let count_lower = count_below(symbolic, pencil, lower)?;
+    report.double_seconds += t.elapsed().as_secs_f64();
+    report.precision = SturmPrecision::Double;
+    report.fallback = report.fallback.or(Some(SturmFallback::CheckFailed));
+    let found_below = count_lower
+        + known
+            .iter()
+            .filter(|&&v| v >= lower && v < check.shift)
+            .count();
+    let count = if top_report.precision == SturmPrecision::Double {
+        check.count_below
+    } else {
+        let t = Instant::now();
+        let c = count_below(symbolic, pencil, check.shift)?;
+        report.double_seconds += t.elapsed().as_secs_f64();
+        c
+    };
+    Ok((
+        SturmCheck {
+            lower_shift: lower,
+            count_below_lower: count_lower,
+            shift: check.shift,
+            count_below: count,
+            found_below,
+            passed: count == found_below,
+        },
+        report,
+    ))
 }
