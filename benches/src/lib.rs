@@ -50,6 +50,7 @@ pub mod elements;
 pub mod error;
 pub mod peer;
 pub mod rates;
+pub mod refinement;
 pub mod slepc_peer;
 pub mod solve;
 
