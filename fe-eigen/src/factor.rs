@@ -120,8 +120,9 @@ mod sealed {
 }
 
 /// The scalar of a numeric factorization: `f64` (the shift-invert operator, and the default
-/// everywhere) or `f32` (a Sturm count at half the factor's bytes and about half its time;
-/// its inertia is trusted only after the a-posteriori check of [`crate::sturm`]).
+/// everywhere) or `f32` (a Sturm count at half the factor's bytes and 0.6-0.75 of its time on
+/// the blade meshes; its inertia is trusted only after the a-posteriori check of
+/// [`crate::sturm`]).
 ///
 /// K − σM is always formed in f64 and rounded once per entry to the factor's scalar.
 pub trait FactorScalar: RealField + Copy + sealed::Sealed {

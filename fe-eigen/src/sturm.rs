@@ -8,7 +8,7 @@
 //!
 //! The count needs only the signs of the pivots, so on request ([`SturmPrecision::Single`])
 //! it is made from an f32 LDLᵀ on the same symbolic analysis: half the bytes of the f64
-//! factor and, on the fine blade mesh, less than half its time.
+//! factor and 0.6-0.75 of its time on the blade meshes (medium and fine, measured).
 //!
 //! Let A = K − σ_S M (formed in f64) and F = A + E the matrix whose exact LDLᵀ the f32 factor
 //! is (E: the rounding of A's entries and the factorization's backward error). If A + tE is

@@ -228,9 +228,9 @@ fn lanczos_count_in_the_gap_single_and_double() {
         },
     )
     .expect("double");
-    for i in 0..nev {
-        assert!((single.values[i] - double.values[i]).abs() <= 1e-12 * eigs[i]);
-        assert!((single.values[i] - eigs[i]).abs() <= 1e-9 * eigs[i]);
+    for ((s, d), e) in single.values.iter().zip(&double.values).zip(&eigs[..nev]) {
+        assert!((s - d).abs() <= 1e-12 * e);
+        assert!((s - e).abs() <= 1e-9 * e);
     }
     let top = eigs[nev - 1];
     let next = eigs
