@@ -75,6 +75,10 @@ pub struct MemoryEstimate {
     /// Rotating only: what the prestress phase adds over the model (M_Ω and the stiffened
     /// pencil); 0 at rest.
     pub prestress_bytes: u64,
+    /// Sweeps only ([`Self::with_sweep_reuse`]): the previous speed's eigen factor,
+    /// eigenvectors and states, kept through the Sturm check and the next speed's prestress;
+    /// else 0.
+    pub kept_factor_bytes: u64,
     /// The estimated peak of the solve over its resident size at the start.
     pub total_bytes: u64,
 }
@@ -131,6 +135,7 @@ impl MemoryEstimate {
             factorization_workspace_bytes: 0,
             lanczos_bytes: 0,
             prestress_bytes: 0,
+            kept_factor_bytes: 0,
             total_bytes: sat(mesh.saturating_add(matrices)),
         }
     }
@@ -207,6 +212,22 @@ impl MemoryEstimate {
         e.prestress_bytes = sat(prestress);
         e.total_bytes = sat(total.saturating_add(RUNTIME_ALLOWANCE_BYTES as u128));
         e
+    }
+
+    /// The estimate of a sweep that keeps each speed's eigen factor (L, [`Self::factor_bytes`])
+    /// and its `n_modes` eigenvectors for the next speed, plus `extra_vectors` more vectors of
+    /// the DOFs (the last rotating states, the prestress's Anderson history): the factor
+    /// coexists with the Sturm check's factorization and with the next prestress (and any
+    /// refactorization of it), the vectors with everything, so all of it adds to the peak of
+    /// every phase.
+    pub fn with_sweep_reuse(mut self, n_modes: usize, extra_vectors: usize) -> Self {
+        let vectors = (self.dofs as u128)
+            .saturating_mul(n_modes.saturating_add(extra_vectors) as u128)
+            .saturating_mul(WORD);
+        let kept = (self.factor_bytes as u128).saturating_add(vectors);
+        self.kept_factor_bytes = sat(kept);
+        self.total_bytes = sat((self.total_bytes as u128).saturating_add(kept));
+        self
     }
 
     /// `Err(BladeFeError::TooBig)` when the estimate exceeds `limit_bytes` (`None`: no

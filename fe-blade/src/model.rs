@@ -4,9 +4,21 @@
 //! High level: [`BladeFeModel::build`] meshes the blade, builds the materials, the DOF map,
 //! K and M and the symbolic analysis of the pencil once; [`BladeFeModel::modes_at`] and
 //! [`BladeFeModel::sweep`] solve at any rotor speed, each returning an [`FeSolution`] that
-//! shares the mesh. A sweep starts the stress-stiffened prestress of each speed from the
-//! previous speed's state scaled by (Ω/Ω_prev)² and reuses the symbolic analysis for the
-//! prestress and the eigen solve alike.
+//! shares the mesh. A sweep reuses from each speed what the next can use:
+//!
+//! * the prestress start: the last two converged rotating states extrapolated as u(Ω) =
+//!   a Ω² + b Ω⁴ (the last one scaled by (Ω/Ω_prev)² when there is only one);
+//! * the eigen solve's factor: at σ = 0 it is the LDLᵀ of the speed's K_Ω = K + K_σ(u) −
+//!   Ω² M_Ω, the next prestress's frozen operator (with Anderson mixing of depth
+//!   [`SWEEP_ANDERSON_DEPTH`]; the iteration refactors when it contracts poorly), which saves
+//!   a factorization per speed; kept only when the estimate with it fits the memory limit
+//!   ([`MemoryEstimate::with_sweep_reuse`]);
+//! * the eigenvectors: the next Lanczos starts from combinations of them
+//!   ([`fe_eigen::LanczosStart`]), which saves block solves and restarts;
+//!
+//! and the symbolic analysis serves the prestress and the eigen solve alike. Every speed is
+//! still certified on its own (true residuals, Sturm count) and its frequencies equal a
+//! single-speed solve's ([`BladeFeModel::modes_at`]) to 1e-7 relative (tests/model.rs).
 //!
 //! Low level: the pieces for users who solve their own way: [`BladeFeModel::stiffness`],
 //! [`BladeFeModel::mass`], [`BladeFeModel::prestress`] (the centrifugal prestress state at Ω),
@@ -17,13 +29,15 @@
 use std::sync::Arc;
 use std::time::Instant;
 
+use faer::Mat;
 use faer::sparse::SparseColMat;
 use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;
 use fe_core::element::MassKind;
 use fe_core::rotating::{PrestressOptions, PrestressStart, RotatingState, SpinAxis};
 use fe_eigen::{
-    EigenSolution, FactorOptions, LanczosOptions, Ordering, PencilSymbolic, SymmetricPencil,
+    EigenSolution, FactorOptions, LanczosOptions, LanczosStart, Ordering, PencilSymbolic,
+    ShiftedFactor, SymmetricPencil,
 };
 use fe_mesh::{BladeMesh, BladeMeshSpec};
 
@@ -61,6 +75,84 @@ pub struct BladeFeModel {
 pub(crate) struct SpeedState {
     omega: f64,
     displacement: Vec<f64>,
+}
+
+/// What a sweep carries from one speed to the next (empty for a single solve, which then
+/// starts from scratch).
+#[derive(Default)]
+pub(crate) struct SweepMemo<'m> {
+    /// Whether this is a sweep: warm starts of the prestress and of the Lanczos.
+    sweep: bool,
+    /// Whether to keep each speed's eigen factor for the next prestress (when it fits the
+    /// memory limit).
+    keep_factor: bool,
+    /// The last two rotating states, oldest first.
+    states: Vec<SpeedState>,
+    /// The last speed's eigen factor at σ = 0: the LDLᵀ of K at rest, of K_Ω rotating.
+    factor: Option<ShiftedFactor<'m>>,
+    /// The speed of `factor`, rad/s.
+    factor_omega: f64,
+    /// The last speed's eigenvectors, the next Lanczos start directions.
+    vectors: Option<Mat<f64>>,
+}
+
+impl SweepMemo<'_> {
+    fn sweep(keep_factor: bool) -> Self {
+        Self {
+            sweep: true,
+            keep_factor,
+            ..Self::default()
+        }
+    }
+
+    /// The kept factor when it is worth freezing for the prestress at Ω: the factor of K
+    /// (a rest speed before) always, as it gives u₀ = K⁻¹ f without a factorization; a K_Ω
+    /// factor of Ω_f when (Ω/Ω_f)² ≤ [`SWEEP_FROZEN_MAX_RATIO`]. Beyond it the stress
+    /// stiffening, which grows as Ω², is too far off in the flap direction (where it
+    /// dominates the stiffness of a rotor blade) for the frozen iteration to contract.
+    fn frozen_factor(&self, omega: f64) -> Option<&ShiftedFactor<'_>> {
+        let f = self.factor.as_ref()?;
+        let w = self.factor_omega;
+        (w == 0.0 || (omega / w).powi(2) <= SWEEP_FROZEN_MAX_RATIO).then_some(f)
+    }
+
+    /// Records a converged rotating state (keeping the last two).
+    fn push(&mut self, state: SpeedState) {
+        if self.states.len() == 2 {
+            self.states.remove(0);
+        }
+        self.states.push(state);
+    }
+
+    /// The prestress start at Ω from the last rotating states: with two, u(Ω) through the
+    /// origin and quadratic in s = Ω² (u ≈ a s + b s², the centrifugal load being ∝ s and the
+    /// stress stiffening adding the s² term), i.e. u/s linear in s through the two states,
+    /// u(s) = s [q₂ + (q₂ − q₁)(s − s₂)/(s₂ − s₁)] with q_i = u_i/s_i; with one, u₁ s/s₁;
+    /// with none, `None` (the prestress starts from K⁻¹ f).
+    fn start_displacement(&self, omega: f64) -> Option<Vec<f64>> {
+        let s = omega * omega;
+        match self.states.as_slice() {
+            [.., a, b] if a.omega > 0.0 && b.omega > 0.0 && a.omega != b.omega => {
+                let (s1, s2) = (a.omega * a.omega, b.omega * b.omega);
+                let t = (s - s2) / (s2 - s1);
+                Some(
+                    a.displacement
+                        .iter()
+                        .zip(&b.displacement)
+                        .map(|(u1, u2)| {
+                            let (q1, q2) = (u1 / s1, u2 / s2);
+                            s * (q2 + (q2 - q1) * t)
+                        })
+                        .collect(),
+                )
+            }
+            [.., b] if b.omega > 0.0 => {
+                let r = s / (b.omega * b.omega);
+                Some(b.displacement.iter().map(|u| r * u).collect())
+            }
+            _ => None,
+        }
+    }
 }
 
 impl BladeFeModel {
@@ -240,18 +332,17 @@ impl BladeFeModel {
     /// origin, DESIGN.md §3): stress-stiffened static state, K_σ, M_Ω and the root reaction
     /// (fe-core's [`RotatingState::stress_stiffened_from`] with this model's symbolic analysis).
     pub fn prestress(&self, omega: f64) -> Result<RotatingState> {
-        self.prestress_from(omega, None)
+        self.prestress_from(omega, &SweepMemo::default())
     }
 
-    fn prestress_from(&self, omega: f64, previous: Option<&SpeedState>) -> Result<RotatingState> {
+    fn prestress_from(&self, omega: f64, memo: &SweepMemo<'_>) -> Result<RotatingState> {
         check_omega(omega)?;
-        let scaled: Option<Vec<f64>> = previous.filter(|p| p.omega > 0.0).map(|p| {
-            let s = (omega / p.omega).powi(2);
-            p.displacement.iter().map(|u| s * u).collect()
-        });
+        let start_u = memo.start_displacement(omega);
+        let defaults = PrestressOptions::default();
         let start = PrestressStart {
             symbolic: Some(&self.symbolic),
-            displacement: scaled.as_deref(),
+            displacement: start_u.as_deref(),
+            factor: memo.frozen_factor(omega),
         };
         Ok(RotatingState::stress_stiffened_from(
             &self.assembler,
@@ -260,7 +351,22 @@ impl BladeFeModel {
             omega,
             &PrestressOptions {
                 factor: factor_options(&self.spec),
-                ..Default::default()
+                acceleration_depth: if memo.sweep {
+                    SWEEP_ANDERSON_DEPTH
+                } else {
+                    defaults.acceleration_depth
+                },
+                tolerance: if memo.sweep {
+                    SWEEP_PRESTRESS_TOLERANCE
+                } else {
+                    defaults.tolerance
+                },
+                refactor_ratio: if memo.sweep {
+                    SWEEP_REFACTOR_RATIO
+                } else {
+                    defaults.refactor_ratio
+                },
+                ..defaults
             },
             &start,
         )?)
@@ -311,7 +417,7 @@ impl BladeFeModel {
         progress: &dyn Progress,
     ) -> Result<FeSolution> {
         let memory = self.check_memory(&[omega], n_modes, SolveKind::Shared)?;
-        let mut sol = self.solve_speed(omega, n_modes, None, progress)?.0;
+        let mut sol = self.solve_speed(omega, n_modes, &mut SweepMemo::default(), progress)?;
         sol.memory = measured(memory);
         Ok(sol)
     }
@@ -330,8 +436,8 @@ impl BladeFeModel {
     }
 
     /// The lowest `n_modes` modes at each rotor speed of `omegas` (rad/s, each ≥ 0, in the
-    /// order given), on this one model: each speed's prestress starts from the previous
-    /// speed's converged state scaled by (Ω/Ω_prev)².
+    /// order given), on this one model, each speed reusing the previous speeds' states,
+    /// eigen factor and eigenvectors (module documentation).
     pub fn sweep(&self, omegas: &[f64], n_modes: usize) -> Result<Vec<FeSolution>> {
         self.sweep_with(omegas, n_modes, &())
     }
@@ -344,32 +450,55 @@ impl BladeFeModel {
         progress: &dyn Progress,
     ) -> Result<Vec<FeSolution>> {
         check_speeds(omegas)?;
-        let memory = self.check_memory(omegas, n_modes, SolveKind::Shared)?;
-        let mut out = self.solve_speeds(omegas, n_modes, progress)?.0;
+        let (memory, keep) = self.check_sweep_memory(omegas, n_modes, SolveKind::Shared)?;
+        let mut memo = SweepMemo::sweep(keep);
+        let mut out = self.solve_speeds(omegas, n_modes, &mut memo, progress)?;
         for sol in &mut out {
             sol.memory = measured(memory.clone());
         }
         Ok(out)
     }
 
-    /// The speeds in order on the shared matrices, each rotating speed's prestress started
-    /// from the last rotating state; returns the solutions and that last state.
-    fn solve_speeds(
+    /// The memory check of a sweep, and whether each speed's eigen factor may be kept for
+    /// the next prestress: with more than one speed, when the estimate with the kept factor
+    /// ([`MemoryEstimate::with_kept_factor`]) fits the limit too.
+    fn check_sweep_memory(
         &self,
         omegas: &[f64],
         n_modes: usize,
+        kind: SolveKind,
+    ) -> Result<(MemoryReport, bool)> {
+        let mut memory = self.check_memory(omegas, n_modes, kind)?;
+        if omegas.len() < 2 {
+            return Ok((memory, false));
+        }
+        let Some(base) = memory.estimate.clone() else {
+            return Ok((memory, false));
+        };
+        // The last two states and the Anderson history (2 m + 2 vectors).
+        let kept = base.with_sweep_reuse(n_modes, 2 + 2 * SWEEP_ANDERSON_DEPTH + 2);
+        if memory.limit_bytes.is_some_and(|l| kept.total_bytes > l) {
+            return Ok((memory, false));
+        }
+        memory.memory_estimate_bytes = Some(kept.total_bytes);
+        memory.estimate = Some(kept);
+        Ok((memory, true))
+    }
+
+    /// The speeds in order on the shared matrices, each carrying what the next may reuse in
+    /// `memo` (the rotating states, the eigen factor, the eigenvectors).
+    fn solve_speeds<'m>(
+        &'m self,
+        omegas: &[f64],
+        n_modes: usize,
+        memo: &mut SweepMemo<'m>,
         progress: &dyn Progress,
-    ) -> Result<(Vec<FeSolution>, Option<SpeedState>)> {
-        let mut previous: Option<SpeedState> = None;
+    ) -> Result<Vec<FeSolution>> {
         let mut out = Vec::with_capacity(omegas.len() + 1);
         for &omega in omegas {
-            let (sol, state) = self.solve_speed(omega, n_modes, previous.as_ref(), progress)?;
-            if state.is_some() {
-                previous = state;
-            }
-            out.push(sol);
+            out.push(self.solve_speed(omega, n_modes, memo, progress)?);
         }
-        Ok((out, previous))
+        Ok(out)
     }
 
     /// [`Self::sweep_with`] consuming the model: the last speed's pencil takes K and M
@@ -389,10 +518,13 @@ impl BladeFeModel {
         } else {
             SolveKind::Shared
         };
-        let memory = self.check_memory(omegas, n_modes, kind)?;
-        let (mut out, previous) = self.solve_speeds(rest, n_modes, progress)?;
+        let (memory, keep) = self.check_sweep_memory(omegas, n_modes, kind)?;
+        let mut memo = SweepMemo::sweep(keep);
+        let mut out = self.solve_speeds(rest, n_modes, &mut memo, progress)?;
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(last, previous.as_ref(), progress)?;
+        let rotating = self.rotating_part(last, &mut memo, progress)?;
+        let start_vectors = memo.vectors.take();
+        drop(memo);
         let m = std::mem::replace(&mut self.mass, empty_matrix()?);
         let k_elastic = std::mem::replace(&mut self.stiffness, empty_matrix()?);
         let k = match rotating.stiffness {
@@ -402,13 +534,18 @@ impl BladeFeModel {
             }
             None => k_elastic,
         };
+        let mut memo = SweepMemo::default();
         out.push(self.eigen_part(
             last,
             n_modes,
-            k,
-            m,
-            rotating.report,
-            rotating.timings,
+            EigenInput {
+                k,
+                m,
+                prestress: rotating.report,
+                timings: rotating.timings,
+                start: start_vectors.as_ref(),
+            },
+            &mut memo,
             progress,
         )?);
         for sol in &mut out {
@@ -432,38 +569,45 @@ impl BladeFeModel {
         Ok(())
     }
 
-    /// One speed on a shared model: prestress (warm-started from `previous` when given),
-    /// copies of the matrices into the pencil, the eigen solve and the beam reading.
-    fn solve_speed(
-        &self,
+    /// One speed on a shared model: prestress (warm-started from `memo`), copies of the
+    /// matrices into the pencil, the eigen solve (started from `memo`'s eigenvectors) and
+    /// the beam reading; `memo` then holds what the next speed may reuse.
+    fn solve_speed<'m>(
+        &'m self,
         omega: f64,
         n_modes: usize,
-        previous: Option<&SpeedState>,
+        memo: &mut SweepMemo<'m>,
         progress: &dyn Progress,
-    ) -> Result<(FeSolution, Option<SpeedState>)> {
+    ) -> Result<FeSolution> {
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(omega, previous, progress)?;
+        let rotating = self.rotating_part(omega, memo, progress)?;
         let k = match rotating.stiffness {
             Some(k) => k,
             None => self.stiffness.clone(),
         };
-        let sol = self.eigen_part(
+        let start = memo.vectors.take();
+        self.eigen_part(
             omega,
             n_modes,
-            k,
-            self.mass.clone(),
-            rotating.report,
-            rotating.timings,
+            EigenInput {
+                k,
+                m: self.mass.clone(),
+                prestress: rotating.report,
+                timings: rotating.timings,
+                start: start.as_ref(),
+            },
+            memo,
             progress,
-        )?;
-        Ok((sol, rotating.state))
+        )
     }
 
-    /// The rotating part of one speed: at Ω > 0 the prestress and K_Ω; at rest nothing.
+    /// The rotating part of one speed: at Ω > 0 the prestress (started from `memo`'s last
+    /// states and frozen on its factor, which is released here, before the eigen solve
+    /// factorizes) and K_Ω; at rest nothing.
     pub(crate) fn rotating_part(
         &self,
         omega: f64,
-        previous: Option<&SpeedState>,
+        memo: &mut SweepMemo<'_>,
         progress: &dyn Progress,
     ) -> Result<RotatingPart> {
         check_omega(omega)?;
@@ -474,16 +618,18 @@ impl BladeFeModel {
             ..Timings::default()
         };
         if omega == 0.0 {
+            memo.factor = None;
             return Ok(RotatingPart {
                 stiffness: None,
                 report: None,
-                state: None,
                 timings,
             });
         }
         progress.stage(&format!("centrifugal prestress, Omega = {omega:.2} rad/s"));
         let t = Instant::now();
-        let state = self.prestress_from(omega, previous)?;
+        let warm_start = memo.states.last().is_some_and(|p| p.omega > 0.0);
+        let state = self.prestress_from(omega, memo)?;
+        memo.factor = None;
         let k_rot = self.rotating_stiffness(&state)?;
         let tip = state.mean_displacement(&self.mesh.mesh.node_sets["tip"])?;
         let force = state.root_axial_force([1.0, 0.0, 0.0])?;
@@ -496,32 +642,39 @@ impl BladeFeModel {
             iterations: state.prestress_iterations,
             factorizations: state.prestress_factorizations,
             relative_change: state.prestress_relative_change,
-            warm_start: previous.is_some_and(|p| p.omega > 0.0),
+            warm_start,
         };
+        if memo.sweep {
+            memo.push(SpeedState {
+                omega,
+                displacement: state.displacement,
+            });
+        }
         Ok(RotatingPart {
             stiffness: Some(k_rot),
             report: Some(report),
-            state: Some(SpeedState {
-                omega,
-                displacement: state.displacement,
-            }),
             timings,
         })
     }
 
-    /// The eigen solve of the pencil (k, m) with the shared symbolic analysis, and the beam
-    /// reading of its modes.
-    #[allow(clippy::too_many_arguments)]
-    fn eigen_part(
-        &self,
+    /// The eigen solve of the pencil (k, m) with the shared symbolic analysis (started from
+    /// `input.start` when given), and the beam reading of its modes; in a sweep, `memo`
+    /// receives the factor (when it keeps factors) and the eigenvectors.
+    fn eigen_part<'m>(
+        &'m self,
         omega: f64,
         n_modes: usize,
-        k: SparseColMat<usize, f64>,
-        m: SparseColMat<usize, f64>,
-        prestress: Option<PrestressReport>,
-        mut timings: Timings,
+        input: EigenInput<'_>,
+        memo: &mut SweepMemo<'m>,
         progress: &dyn Progress,
     ) -> Result<FeSolution> {
+        let EigenInput {
+            k,
+            m,
+            prestress,
+            mut timings,
+            start,
+        } = input;
         let n_dofs = self.n_dofs();
         progress.stage(&format!(
             "shift-invert Lanczos ({n_dofs} DOFs, {n_modes} modes, Omega = {omega:.2} rad/s)"
@@ -534,8 +687,15 @@ impl BladeFeModel {
             factor: factor_options(&self.spec),
             ..Default::default()
         };
-        let sol = fe_eigen::solve_pencil(&pencil, &self.symbolic, &options)?;
+        let lanczos_start = LanczosStart {
+            vectors: start.map(|x| x.as_ref()),
+            keep_factor: memo.keep_factor,
+        };
+        let (mut sol, factor) =
+            fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &lanczos_start)?;
         drop(pencil);
+        memo.factor = factor;
+        memo.factor_omega = omega;
         let eigen_seconds = t.elapsed().as_secs_f64();
         timings.factorization = sol.stats.factor_seconds + sol.stats.sturm_seconds;
         timings.eigen = (eigen_seconds - timings.factorization).max(0.0);
@@ -550,6 +710,10 @@ impl BladeFeModel {
             &sol.values,
             sol.vectors.as_ref(),
         )?;
+        let solver = solver_report(&sol);
+        if memo.sweep {
+            memo.vectors = Some(std::mem::replace(&mut sol.vectors, Mat::zeros(0, 0)));
+        }
         timings.total = timings.prestress
             + eigen_seconds
             + self.mesh_seconds
@@ -564,7 +728,7 @@ impl BladeFeModel {
             shapes: read.shapes,
             motions: read.motions,
             prestress,
-            solver: solver_report(&sol),
+            solver,
             timings,
             backend: BackendReport {
                 name: "native".into(),
@@ -577,13 +741,52 @@ impl BladeFeModel {
     }
 }
 
+/// The Anderson mixing depth of a sweep's prestress ([`PrestressOptions::acceleration_depth`]):
+/// on the medium Bo 105 mesh (7-step Campbell sweep), with the previous speed's factor frozen,
+/// plain modified Newton took 10-12 updates per speed at speed ratios (Ω/Ω_prev)² of 1.36-1.44
+/// and refactored at the larger ones; with depth 3, 4-5 updates and no factorization
+/// (benches/results/campbell-sweep.md). Depth 5 gave the same counts.
+pub const SWEEP_ANDERSON_DEPTH: usize = 3;
+
+/// The refactorization threshold of a sweep's prestress ([`PrestressOptions::refactor_ratio`];
+/// single solves keep the default 0.5): a borrowed factor is kept while the update norms
+/// shrink by at least 10 % per step, since with Anderson mixing two or three more updates
+/// cost less than a factorization and the assembly of K + K_σ (medium mesh: 6 updates and no
+/// factorization at (Ω/Ω_prev)² = 1.78, against 4 updates and one factorization at 0.5).
+pub const SWEEP_REFACTOR_RATIO: f64 = 0.9;
+
+/// The prestress tolerance of a sweep ([`PrestressOptions::tolerance`]), a tenth of the single
+/// solve's [`fe_core::prestress::PRESTRESS_TOLERANCE`]: the frozen, stale factor contracts more
+/// slowly than a fresh one, so at the same tolerance its state ends further from the fixed
+/// point. On the medium mesh at 1e-6 the sweep's frequencies were within 8.4e-8 of the single
+/// solves' (first flap at the lowest speed, where the stress stiffening is 3/4 of the flap
+/// stiffness), at 1e-7 within 2.8e-8 (the cold solve's own error); the old sweep (scaled start,
+/// fresh factors) was within 9.3e-9. The tighter stop costs about one update per speed.
+pub const SWEEP_PRESTRESS_TOLERANCE: f64 = 1e-7;
+
+/// The largest speed ratio (Ω/Ω_f)² at which a sweep's prestress starts frozen on the eigen
+/// factor of the speed Ω_f before: on the medium Bo 105 mesh the frozen iteration diverged
+/// (and refactored) at ratios 4 and 2.25 and converged without a factorization at 1.78 and
+/// below (benches/results/campbell-sweep.md).
+pub const SWEEP_FROZEN_MAX_RATIO: f64 = 2.0;
+
 /// What the rotating part of one speed produced.
 pub(crate) struct RotatingPart {
     /// K_Ω (None at rest).
     pub(crate) stiffness: Option<SparseColMat<usize, f64>>,
     pub(crate) report: Option<PrestressReport>,
-    pub(crate) state: Option<SpeedState>,
     pub(crate) timings: Timings,
+}
+
+/// What the eigen solve of one speed takes: the pencil's matrices, the prestress report and
+/// timings so far, the start directions.
+struct EigenInput<'a> {
+    k: SparseColMat<usize, f64>,
+    m: SparseColMat<usize, f64>,
+    prestress: Option<PrestressReport>,
+    timings: Timings,
+    /// Start directions of the Lanczos (the previous speed's eigenvectors).
+    start: Option<&'a Mat<f64>>,
 }
 
 /// The report with the peak resident size measured now.
@@ -651,4 +854,45 @@ pub(crate) fn check_speeds(omegas: &[f64]) -> Result<()> {
         ));
     }
     omegas.iter().try_for_each(|&w| check_omega(w))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The start extrapolation is exact for a state quadratic in s = Ω² through the origin,
+    /// u(s) = a s + b s² (closed form evaluated here; tolerance 1e-12 relative, rounding of a
+    /// few operations), including interpolation between the states and descending speeds;
+    /// with one state it is the scaling u₁ s/s₁; with none, no start.
+    #[test]
+    fn start_extrapolation_is_exact_for_a_quadratic_in_omega_squared() {
+        let (a, b) = ([1.0, -2.0, 0.5], [3.0, 0.25, -1.0]);
+        let exact = |w: f64| -> Vec<f64> {
+            let s = w * w;
+            (0..3).map(|i| a[i] * s + b[i] * s * s).collect()
+        };
+        let state = |w: f64| SpeedState {
+            omega: w,
+            displacement: exact(w),
+        };
+        let mut memo = SweepMemo::sweep(false);
+        assert!(memo.start_displacement(10.0).is_none());
+        memo.push(state(2.0));
+        let one = memo.start_displacement(3.0).expect("one state");
+        for (x, y) in one.iter().zip(exact(2.0)) {
+            assert!((x - y * 9.0 / 4.0).abs() <= 1e-12 * y.abs());
+        }
+        memo.push(state(1.0));
+        memo.push(state(2.5));
+        assert_eq!(memo.states.len(), 2);
+        for w in [3.0, 1.7, 0.5, 6.0] {
+            let got = memo.start_displacement(w).expect("two states");
+            for (x, y) in got.iter().zip(exact(w)) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * y.abs().max(1e-300),
+                    "{w}: {x} vs {y}"
+                );
+            }
+        }
+    }
 }

@@ -111,7 +111,7 @@ impl BladeFeModel {
     /// [`fe_eigen::slepc::solve_slepc`] (the path [`Self::modes_at_slepc`] takes, for
     /// benchmarks that time the peer's solve on its own). Returns the number of equations.
     pub fn write_pencil_petsc(&self, omega: f64, stem: &Path) -> Result<usize> {
-        let rotating = self.rotating_part(omega, None, &())?;
+        let rotating = self.rotating_part(omega, &mut Default::default(), &())?;
         let k = rotating.stiffness.as_ref().unwrap_or(self.stiffness());
         write_pencil(stem, k, self.mass())?;
         Ok(k.nrows())
@@ -129,7 +129,7 @@ impl BladeFeModel {
         work_dir: &Path,
     ) -> Result<FeSolution> {
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(omega, None, &())?;
+        let rotating = self.rotating_part(omega, &mut Default::default(), &())?;
         let mut timings = rotating.timings;
         let t = Instant::now();
         let stem = work_dir.join("pencil");

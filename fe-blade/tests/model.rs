@@ -165,3 +165,71 @@ fn bad_input_is_a_named_error() {
     let e = BladeFeModel::build(&blade(), &bad).unwrap_err().to_string();
     assert!(e.contains("fe.block_size"), "{e}");
 }
+
+/// Every reuse of a sweep at once — the prestress started from the extrapolation of the
+/// last two states, frozen on the previous speed's eigen factor (with Anderson mixing), and
+/// the Lanczos started from the previous speed's eigenvectors — must give each speed's
+/// single-speed solve (`modes_at` on the same model: cold prestress from K⁻¹f, random start
+/// block). Speeds 0, 15, 30, 37, 44.5 rad/s: the second rotating speed onwards borrows a
+/// K_Ω factor, the third onwards extrapolates. Tolerances: frequencies 1e-7 relative (as
+/// above); Sturm passed on both; the tip displacement of the prestress 1e-5 relative (both
+/// stop at a relative change of 1e-6 or below; the error of the last update is at most a few
+/// times that); the sweep keeps factors here (tiny model, no limit), so some rotating speed
+/// must have done no factorization of its own, and the warm Lanczos no more block solves than
+/// the cold one at each rotating speed.
+#[test]
+fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
+    let b = blade();
+    let speeds = [0.0, 15.0, 30.0, 37.0, 44.5];
+    let model = BladeFeModel::build(&b, &spec()).expect("model");
+    let sweep = model.sweep(&speeds, 6).expect("sweep");
+    let mut borrowed = 0;
+    for (s, &w) in sweep.iter().zip(&speeds) {
+        let alone = model.modes_at(w, 6).expect("solve");
+        assert!(s.solver.sturm_passed && alone.solver.sturm_passed);
+        for (a, c) in s.modal.modes.iter().zip(&alone.modal.modes) {
+            let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
+            assert!(
+                rel < 1e-7,
+                "Omega = {w}: {} vs {}",
+                a.omega_rad_s,
+                c.omega_rad_s
+            );
+            assert_eq!((a.kind, a.order), (c.kind, c.order));
+        }
+        if let (Some(p), Some(q)) = (s.prestress, alone.prestress) {
+            let d: f64 = (0..3)
+                .map(|i| (p.tip_displacement_m[i] - q.tip_displacement_m[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            let n: f64 = q
+                .tip_displacement_m
+                .iter()
+                .map(|v| v * v)
+                .sum::<f64>()
+                .sqrt();
+            assert!(
+                d < 1e-5 * n,
+                "Omega = {w}: tip {:?} vs {:?}",
+                p.tip_displacement_m,
+                q.tip_displacement_m
+            );
+            println!(
+                "Omega = {w}: prestress {} iterations / {} factorizations (cold {} / {}), \
+                 block solves {} (cold {})",
+                p.iterations,
+                p.factorizations,
+                q.iterations,
+                q.factorizations,
+                s.solver.block_solves,
+                alone.solver.block_solves
+            );
+            borrowed += usize::from(p.factorizations == 0);
+            assert!(
+                s.solver.block_solves <= alone.solver.block_solves,
+                "Omega = {w}"
+            );
+        }
+    }
+    assert!(borrowed > 0, "no speed reused the previous eigen factor");
+}

@@ -14,11 +14,20 @@
 //! * F is refactored at the current iterate only when the contraction is poor,
 //!   ‖Δu_{k+1}‖ > [`PrestressOptions::refactor_ratio`] · ‖Δu_k‖ (at most
 //!   [`PrestressOptions::max_factorizations`] factorizations in all);
-//! * stop when ‖Δu‖ ≤ [`PrestressOptions::tolerance`] · ‖u‖; error ([`FeError::NotConverged`])
-//!   after [`PrestressOptions::max_iterations`] updates, or as soon as an update made with a
+//! * stop when max(1, q/(1 − q)) ‖Δu‖ ≤ [`PrestressOptions::tolerance`] · ‖u‖, q < 1 the
+//!   ratio of the last two update norms (a linear contraction with ratio q leaves an error of
+//!   at most q/(1 − q) ‖Δu‖, so a slowly contracting iteration — a stale frozen factor — stops
+//!   no less converged than a fast one; with q ≤ 1/2 this is ‖Δu‖ ≤ tolerance · ‖u‖);
+//!   error ([`FeError::NotConverged`]) after [`PrestressOptions::max_iterations`] updates, or as soon as an update made with a
 //!   fresh factor is not smaller than the one before it (the residual's round-off floor is
 //!   above the tolerance — about 1e-9 relative change on the medium Bo 105 mesh — or the
 //!   iteration diverges).
+//!
+//! A caller may give the start u₀ and the frozen factor F instead
+//! ([`PrestressStart::displacement`], [`PrestressStart::factor`]: in a speed sweep the
+//! previous speed's extrapolated state and the eigen solve's LDLᵀ of its K_Ω), and may mix the
+//! updates by Anderson acceleration ([`PrestressOptions::acceleration_depth`]), which restores
+//! a fast contraction when F is a stale operator; neither changes the fixed point.
 //!
 //! Its fixed points are those of the Picard iteration u_{k+1} = A(u_k)⁻¹ f (both are
 //! A(u) u = f), but each step costs a residual and a triangular solve instead of a
@@ -68,6 +77,9 @@ use crate::hex8::{ElementMatrix, ScalarElementMatrix, expand_scalar};
 /// residual (≈ 1e-9 relative change at the medium mesh, growing with refinement).
 pub const PRESTRESS_TOLERANCE: f64 = 1e-6;
 
+/// The largest [`PrestressOptions::acceleration_depth`].
+const MAX_ACCELERATION_DEPTH: usize = 8;
+
 /// Name of the stress-stiffened static matrix in errors.
 pub(crate) const STIFFENED_MATRIX: &str =
     "K + K_sigma - Omega^2 M_Omega (stress-stiffened prestress)";
@@ -75,8 +87,9 @@ pub(crate) const STIFFENED_MATRIX: &str =
 /// Options of the stress-stiffened prestress iteration (see the module documentation).
 #[derive(Debug, Clone)]
 pub struct PrestressOptions {
-    /// Stop when the relative change of an update ‖Δu‖/‖u‖ is at most this (default
-    /// [`PRESTRESS_TOLERANCE`] = 1e-6). Finite and > 0.
+    /// Stop when the relative change of an update ‖Δu‖/‖u‖, times max(1, q/(1 − q)) with q
+    /// the contraction ratio of the last two updates (module documentation), is at most this
+    /// (default [`PRESTRESS_TOLERANCE`] = 1e-6). Finite and > 0.
     pub tolerance: f64,
     /// Error ([`FeError::NotConverged`]) after this many updates without convergence (the
     /// start u₀ = K⁻¹ f is not counted; default 50). At least 1.
@@ -92,6 +105,13 @@ pub struct PrestressOptions {
     /// The sparse LDLᵀ of fe-eigen (default: METIS nested dissection, otherwise fe-eigen's
     /// defaults).
     pub factor: FactorOptions,
+    /// Anderson acceleration depth m (Walker & Ni 2011, "Anderson acceleration for
+    /// fixed-point iterations", SIAM J. Numer. Anal. 49(4)): 0 (default) is plain modified
+    /// Newton; m ≥ 1 mixes the last m + 1 updates g_j = F⁻¹ r(u_j): with ΔG, ΔU the
+    /// differences of successive updates and iterates, γ = argmin ‖g_k − ΔG γ‖₂ and
+    /// u_{k+1} = u_k + g_k − (ΔU + ΔG) γ. The history restarts at every refactorization.
+    /// The fixed point and the stopping test (on ‖g_k‖) are unchanged. At most 8.
+    pub acceleration_depth: usize,
 }
 
 /// Where the stress-stiffened prestress iteration starts and what it may reuse (the default
@@ -106,6 +126,15 @@ pub struct PrestressStart<'a> {
     /// of K: in a speed sweep, the converged state of the previous speed Ω_p scaled by
     /// (Ω/Ω_p)² (the centrifugal load grows as Ω²). Must be finite, one value per equation.
     pub displacement: Option<&'a [f64]>,
+    /// A factor to use as the frozen operator F of the modified Newton iteration instead of
+    /// factoring A(u₀): in a speed sweep, the eigen solve's LDLᵀ of the previous speed's
+    /// K_Ω = K + K_σ(u_p) − Ω_p² M_Ω at σ = 0, which is A(u_p) at Ω_p, near A(u₀) at Ω. Any
+    /// symmetric positive definite F gives the same fixed point (every update corrects with
+    /// the true residual); how close it is decides the contraction, and the iteration
+    /// refactors at the current iterate as soon as the contraction is poor
+    /// ([`PrestressOptions::refactor_ratio`]). With `displacement` `None`, u₀ = F⁻¹ f. Must
+    /// be a factor of the assembler's pattern with no negative pivot.
+    pub factor: Option<&'a ShiftedFactor<'a>>,
 }
 
 impl Default for PrestressOptions {
@@ -119,6 +148,7 @@ impl Default for PrestressOptions {
                 ordering: Ordering::Metis,
                 ..Default::default()
             },
+            acceleration_depth: 0,
         }
     }
 }
@@ -152,6 +182,13 @@ impl PrestressOptions {
                 field: "PrestressOptions::max_factorizations",
                 value: self.max_factorizations as f64,
                 expected: "at least 2 (K and the stiffened matrix)",
+            });
+        }
+        if self.acceleration_depth > MAX_ACCELERATION_DEPTH {
+            return Err(FeError::InvalidParameter {
+                field: "PrestressOptions::acceleration_depth",
+                value: self.acceleration_depth as f64,
+                expected: "0 (off) to 8 earlier updates",
             });
         }
         Ok(())
@@ -430,10 +467,14 @@ pub(crate) fn solve_stress_stiffened(
             &owned_symbolic
         }
     };
-    // Start: the caller's u₀, or u₀ = K⁻¹ f.
-    let (mut u, mut factorizations) = match start.displacement {
-        Some(u0) => (u0.to_vec(), 0),
-        None => {
+    // Start: the caller's u₀, F⁻¹ f with the caller's factor F, or u₀ = K⁻¹ f.
+    if let Some(f0) = start.factor {
+        check_start_factor(f0, k.nrows())?;
+    }
+    let (mut u, mut factorizations) = match (start.displacement, start.factor) {
+        (Some(u0), _) => (u0.to_vec(), 0),
+        (None, Some(f0)) => (f0.solve(f).map_err(solver_error(START))?, 0),
+        (None, None) => {
             let pencil = stiffened_pencil(asm, k, m_omega, None, START)?;
             let u = factorize_positive(symbolic, &pencil, 0.0, START)?
                 .solve(f)
@@ -450,29 +491,58 @@ pub(crate) fn solve_stress_stiffened(
         });
     }
     let factor_at = |u: &[f64]| stiffened_factor(symbolic, asm, k, m_omega, omega, u);
-    let (mut factor, stiffened_u) = factor_at(&u)?;
-    let mut stiffened_u = Some(stiffened_u);
-    factorizations += 1;
-    let mut previous_update: Option<f64> = None;
+    // The frozen factor: the caller's (`borrowed`) until the first refactorization, else
+    // the iteration's own.
+    let mut borrowed = start.factor;
+    let mut owned: Option<ShiftedFactor<'_>> = None;
+    let mut stiffened_u = None;
     // Whether the factor in use was computed at the iterate the next update starts from.
-    let mut fresh = true;
+    let mut fresh = false;
+    if borrowed.is_none() {
+        let (f0, su) = factor_at(&u)?;
+        owned = Some(f0);
+        stiffened_u = Some(su);
+        factorizations += 1;
+        fresh = true;
+    }
+    let mut history = Anderson::new(options.acceleration_depth);
+    let mut previous_update: Option<f64> = None;
     let mut change = f64::INFINITY;
     let mut iterations = 0;
     let mut reason = "the iteration budget was used up";
     for iteration in 1..=options.max_iterations {
         iterations = iteration;
         let r = residual(asm, k, m_omega, omega, f, &u, stiffened_u.take())?;
+        let factor = owned
+            .as_ref()
+            .or(borrowed)
+            .ok_or_else(|| FeError::SparseSolver {
+                matrix: STIFFENED_MATRIX,
+                reason: "no frozen factor".into(),
+            })?;
         let du = factor.solve(&r).map_err(solver_error(STIFFENED_MATRIX))?;
-        for (x, d) in u.iter_mut().zip(&du) {
-            *x += d;
-        }
-        let (du_norm, u_norm) = (norm(&du), norm(&u));
+        let du_norm = norm(&du);
+        let u_norm = u
+            .iter()
+            .zip(&du)
+            .map(|(x, d)| (x + d) * (x + d))
+            .sum::<f64>()
+            .sqrt();
         change = if u_norm > 0.0 { du_norm / u_norm } else { 0.0 };
         if !(du_norm.is_finite() && u_norm.is_finite()) {
             reason = "the updates stopped being finite";
             break;
         }
-        if du_norm <= options.tolerance * u_norm {
+        let ratio = previous_update.map(|p| du_norm / p);
+        // A linear contraction with ratio q leaves an error of at most q/(1 − q) times the
+        // last update: with q > 1/2 (a stale frozen factor) the update understates the error.
+        let error_factor = ratio
+            .filter(|q| *q < 1.0)
+            .map_or(1.0, |q| (q / (1.0 - q)).max(1.0));
+        if du_norm * error_factor <= options.tolerance * u_norm {
+            for (x, d) in u.iter_mut().zip(&du) {
+                *x += d;
+            }
             return Ok(PrestressSolution {
                 displacement: u,
                 iterations: iteration,
@@ -480,7 +550,10 @@ pub(crate) fn solve_stress_stiffened(
                 relative_change: change,
             });
         }
-        let ratio = previous_update.map(|p| du_norm / p);
+        let step = history.increment(&u, du);
+        for (x, d) in u.iter_mut().zip(&step) {
+            *x += d;
+        }
         if fresh && ratio.is_some_and(|q| q >= 1.0) {
             // A factor computed at this very iterate (a Picard step) did not shrink the
             // update: the residual is at its round-off floor, or the iteration diverges.
@@ -493,13 +566,16 @@ pub(crate) fn solve_stress_stiffened(
             && factorizations < options.max_factorizations
         {
             // Free the old factor before computing the new one (the factor is the largest
-            // object of the iteration).
-            drop(factor);
+            // object of the iteration; a borrowed one stays with its owner).
+            drop(owned.take());
+            borrowed = None;
             let (new_factor, new_stiffened_u) = factor_at(&u)?;
-            factor = new_factor;
+            owned = Some(new_factor);
             stiffened_u = Some(new_stiffened_u);
             factorizations += 1;
             fresh = true;
+            // The mixing history belongs to the old operator.
+            history.reset();
         }
         previous_update = Some(du_norm);
     }
@@ -510,4 +586,103 @@ pub(crate) fn solve_stress_stiffened(
         change,
         tolerance: options.tolerance,
     })
+}
+
+/// A caller's frozen factor must be of the iteration's size and positive definite.
+fn check_start_factor(f0: &ShiftedFactor<'_>, n: usize) -> Result<(), FeError> {
+    if f0.n() != n {
+        return Err(FeError::LengthMismatch {
+            field: "prestress start factor",
+            found: f0.n(),
+            expected: n,
+        });
+    }
+    let negative = f0.inertia().negative;
+    if negative > 0 {
+        return Err(FeError::NotPositiveDefinite {
+            matrix: "prestress start factor",
+            reason: format!("its LDL^T has {negative} negative pivots (of {n}); expected none"),
+        });
+    }
+    Ok(())
+}
+
+/// The Anderson mixing of [`PrestressOptions::acceleration_depth`]: the differences of the
+/// last `depth` iterates and updates.
+struct Anderson {
+    depth: usize,
+    last: Option<(Vec<f64>, Vec<f64>)>,
+    du: std::collections::VecDeque<Vec<f64>>,
+    dg: std::collections::VecDeque<Vec<f64>>,
+}
+
+impl Anderson {
+    fn new(depth: usize) -> Self {
+        Self {
+            depth,
+            last: None,
+            du: Default::default(),
+            dg: Default::default(),
+        }
+    }
+
+    fn reset(&mut self) {
+        self.last = None;
+        self.du.clear();
+        self.dg.clear();
+    }
+
+    /// The increment to add to the iterate `u` whose modified Newton update is `g`: `g`
+    /// itself without history (or depth 0), else g − (ΔU + ΔG) γ with γ the least-squares
+    /// coefficients of g on ΔG (normal equations, a relative 1e-12 diagonal shift against
+    /// a rank-deficient history; a failed solve falls back to `g`).
+    fn increment(&mut self, u: &[f64], g: Vec<f64>) -> Vec<f64> {
+        if self.depth == 0 {
+            return g;
+        }
+        if let Some((u0, g0)) = self.last.take() {
+            self.du
+                .push_back(u.iter().zip(&u0).map(|(a, b)| a - b).collect());
+            self.dg
+                .push_back(g.iter().zip(&g0).map(|(a, b)| a - b).collect());
+            if self.dg.len() > self.depth {
+                self.du.pop_front();
+                self.dg.pop_front();
+            }
+        }
+        self.last = Some((u.to_vec(), g.clone()));
+        let m = self.dg.len();
+        if m == 0 {
+            return g;
+        }
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let mut gram = nalgebra::DMatrix::<f64>::zeros(m, m);
+        let mut rhs = nalgebra::DVector::<f64>::zeros(m);
+        for i in 0..m {
+            for j in 0..=i {
+                let v = dot(&self.dg[i], &self.dg[j]);
+                gram[(i, j)] = v;
+                gram[(j, i)] = v;
+            }
+            rhs[i] = dot(&self.dg[i], &g);
+        }
+        let shift = 1e-12 * gram.trace() / m as f64;
+        for i in 0..m {
+            gram[(i, i)] += shift;
+        }
+        let gamma = match gram.cholesky() {
+            Some(c) => c.solve(&rhs),
+            None => return g,
+        };
+        if gamma.iter().any(|v| !v.is_finite()) {
+            return g;
+        }
+        let mut out = g;
+        for (j, &c) in gamma.iter().enumerate() {
+            for ((o, a), b) in out.iter_mut().zip(&self.du[j]).zip(&self.dg[j]) {
+                *o -= c * (a + b);
+            }
+        }
+        out
+    }
 }

@@ -12,7 +12,7 @@ use fe_core::dofs::DofMap;
 use fe_core::element::ElementKind;
 use fe_core::error::FeError;
 use fe_core::material::{Isotropic, Material};
-use fe_core::prestress::PrestressOptions;
+use fe_core::prestress::{PrestressOptions, PrestressStart};
 use fe_core::rotating::{self, RotatingState, SpinAxis};
 
 const E: f64 = 70e9;
@@ -387,4 +387,136 @@ fn tolerance_effect_on_rotating_frequencies() {
         );
         assert!(worst < 1e-6, "{worst:e}");
     }
+}
+
+/// A sweep's frozen operator: the LDLᵀ of the previous speed's K_Ω = K + K_σ(u_p) − Ω_p² M_Ω
+/// (`PrestressStart::factor`, what fe-blade hands over from the eigen solve at σ = 0), with
+/// the start u_p (Ω/Ω_p)², must reach the same state as the Picard reference above.
+///
+/// Case: the λ = 12 blade of the first test (K − Ω² M_Ω indefinite), previous speed λ = 6
+/// ((Ω/Ω_p)² = 4, the largest speed ratio of a 7-step Campbell sweep). References and
+/// tolerances: Picard to its round-off floor, 1e-9 relative in u at prestress tolerance 1e-10
+/// (as the first test); plain modified Newton and Anderson mixing of depth 3 both, Anderson in
+/// no more updates than plain (the mixing minimizes the update over the history's span, so on
+/// this near-linear fixed-point map it cannot lose to the plain step it contains).
+#[test]
+fn a_borrowed_factor_and_anderson_mixing_reach_the_picard_state() {
+    let (mesh, kind) = blade(20, ElementKind::C3D8I, 0.0);
+    let dofs = DofMap::from_mesh(&mesh, &["x_min"]).unwrap();
+    let asm = Assembler::new(&mesh, &[iso()], kind, dofs).unwrap();
+    let k = asm.assemble_stiffness().unwrap();
+    let axis = SpinAxis::default();
+    let (omega_p, omega) = (omega_of(6.0), omega_of(12.0));
+    let previous = RotatingState::stress_stiffened(&asm, &k, axis, omega_p).unwrap();
+    let k_omega_p = previous.rotating_stiffness(&k).unwrap();
+    let pencil = fe_eigen::SymmetricPencil::from_matrices(k_omega_p, k.clone()).unwrap();
+    let symbolic =
+        fe_eigen::PencilSymbolic::analyze(&pencil, &fe_eigen::FactorOptions::default()).unwrap();
+    let factor = symbolic.factorize(&pencil, 0.0).unwrap();
+    let scale = (omega / omega_p).powi(2);
+    let u0: Vec<f64> = previous.displacement.iter().map(|u| scale * u).collect();
+    let (reference, floor) = picard(&asm, &k, omega);
+    assert!(floor < 1e-10, "{floor:e}");
+    let mut plain_iterations = 0;
+    for depth in [0usize, 3] {
+        let options = PrestressOptions {
+            tolerance: 1e-10,
+            acceleration_depth: depth,
+            ..PrestressOptions::default()
+        };
+        let start = PrestressStart {
+            symbolic: Some(&symbolic),
+            displacement: Some(&u0),
+            factor: Some(&factor),
+        };
+        let state =
+            RotatingState::stress_stiffened_from(&asm, &k, axis, omega, &options, &start).unwrap();
+        let d = rel_diff(&state.displacement, &reference);
+        println!(
+            "borrowed factor, Anderson depth {depth}: {} iterations, {} factorizations, diff {d:.3e}",
+            state.prestress_iterations, state.prestress_factorizations
+        );
+        assert!(d < 1e-9, "depth {depth}: {d:e}");
+        assert!(equation_residual(&state, &asm, &k) < 1e-9);
+        if depth == 0 {
+            plain_iterations = state.prestress_iterations;
+        } else {
+            assert!(state.prestress_iterations <= plain_iterations);
+        }
+    }
+    // Without a start displacement the borrowed factor also gives u₀ = F⁻¹ f.
+    let start = PrestressStart {
+        symbolic: Some(&symbolic),
+        displacement: None,
+        factor: Some(&factor),
+    };
+    let options = PrestressOptions {
+        tolerance: 1e-10,
+        ..PrestressOptions::default()
+    };
+    let state =
+        RotatingState::stress_stiffened_from(&asm, &k, axis, omega, &options, &start).unwrap();
+    assert!(rel_diff(&state.displacement, &reference) < 1e-9);
+}
+
+/// A borrowed factor of another size or with negative pivots, and an Anderson depth above 8,
+/// are typed errors naming the field.
+#[test]
+fn bad_borrowed_factors_are_named_errors() {
+    let (mesh, kind) = blade(10, ElementKind::C3D8I, 0.0);
+    let dofs = DofMap::from_mesh(&mesh, &["x_min"]).unwrap();
+    let asm = Assembler::new(&mesh, &[iso()], kind, dofs).unwrap();
+    let k = asm.assemble_stiffness().unwrap();
+    let axis = SpinAxis::default();
+    let omega = omega_of(12.0);
+    let m_omega = rotating::assemble_spin_softening(&asm, &axis).unwrap();
+    let pencil = fe_eigen::SymmetricPencil::from_matrices(k.clone(), m_omega).unwrap();
+    let symbolic =
+        fe_eigen::PencilSymbolic::analyze(&pencil, &fe_eigen::FactorOptions::default()).unwrap();
+    // K − Ω² M_Ω at λ = 12 is indefinite (first test).
+    let indefinite = symbolic.factorize(&pencil, omega * omega).unwrap();
+    assert!(indefinite.inertia().negative > 0);
+    let run = |start: &PrestressStart<'_>, options: &PrestressOptions| {
+        RotatingState::stress_stiffened_from(&asm, &k, axis, omega, options, start)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = run(
+        &PrestressStart {
+            symbolic: Some(&symbolic),
+            displacement: None,
+            factor: Some(&indefinite),
+        },
+        &PrestressOptions::default(),
+    );
+    assert!(
+        e.contains("prestress start factor") && e.contains("negative pivots"),
+        "{e}"
+    );
+    let (small_mesh, _) = blade(4, ElementKind::C3D8I, 0.0);
+    let small_dofs = DofMap::from_mesh(&small_mesh, &["x_min"]).unwrap();
+    let small = Assembler::new(&small_mesh, &[iso()], kind, small_dofs).unwrap();
+    let ks = small.assemble_stiffness().unwrap();
+    let small_pencil = fe_eigen::SymmetricPencil::from_matrices(ks.clone(), ks).unwrap();
+    let small_symbolic =
+        fe_eigen::PencilSymbolic::analyze(&small_pencil, &fe_eigen::FactorOptions::default())
+            .unwrap();
+    let other = small_symbolic.factorize(&small_pencil, 0.0).unwrap();
+    let e = run(
+        &PrestressStart {
+            symbolic: Some(&symbolic),
+            displacement: None,
+            factor: Some(&other),
+        },
+        &PrestressOptions::default(),
+    );
+    assert!(e.contains("prestress start factor"), "{e}");
+    let e = run(
+        &PrestressStart::default(),
+        &PrestressOptions {
+            acceleration_depth: 9,
+            ..PrestressOptions::default()
+        },
+    );
+    assert!(e.contains("PrestressOptions::acceleration_depth"), "{e}");
 }

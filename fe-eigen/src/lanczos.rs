@@ -20,7 +20,7 @@ use std::time::Instant;
 
 use faer::linalg::matmul::matmul;
 use faer::sparse::SparseColMatRef;
-use faer::{Accum, Mat, Par, Side};
+use faer::{Accum, Mat, MatRef, Par, Side};
 
 use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
@@ -223,12 +223,12 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-struct Krylov<'a> {
-    pencil: &'a SymmetricPencil,
+struct Krylov<'p, 's> {
+    pencil: &'p SymmetricPencil,
     // The factorization at σ; released while the Sturm check factorizes at the top of the
     // band (two factors of a large model need not fit in memory together), and made again
     // if the check sends the iteration on.
-    factor: Option<ShiftedFactor<'a>>,
+    factor: Option<ShiftedFactor<'s>>,
     n: usize,
     p: usize,
     ncv: usize,
@@ -241,7 +241,7 @@ struct Krylov<'a> {
     stats: LanczosStats,
 }
 
-impl Krylov<'_> {
+impl Krylov<'_, '_> {
     // x -= V[:, 0..upto] (Z[:, 0..upto]ᵀ x), returning the coefficients (upto × q).
     fn project_out(&self, upto: usize, x: &mut Mat<f64>) -> Mat<f64> {
         let q = x.ncols();
@@ -461,12 +461,23 @@ impl Krylov<'_> {
         Ok(r)
     }
 
-    fn start(&mut self) -> Result<(), EigenError> {
+    // The start block: random, or (with `guess`, n × q) p random combinations of the
+    // guess's columns, so that each start vector has a component along every guessed
+    // direction whatever q is.
+    fn start(&mut self, guess: Option<MatRef<'_, f64>>) -> Result<(), EigenError> {
         let p = self.p;
         let mut w = Mat::<f64>::zeros(self.n, p);
-        for c in 0..p {
-            for e in w.col_as_slice_mut(c) {
-                *e = self.rng.next_f64();
+        match guess {
+            None => {
+                for c in 0..p {
+                    for e in w.col_as_slice_mut(c) {
+                        *e = self.rng.next_f64();
+                    }
+                }
+            }
+            Some(x) => {
+                let mix = Mat::from_fn(x.ncols(), p, |_, _| self.rng.next_f64());
+                matmul(w.as_mut(), Accum::Replace, x, mix.as_ref(), 1.0, self.par);
             }
         }
         let (_, before) = self.m_norms(&w)?;
@@ -668,7 +679,7 @@ struct Candidates {
 }
 
 // Ritz vectors, Rayleigh quotients and true relative residuals of the given Ritz indices.
-fn true_residuals(kr: &mut Krylov<'_>, ritz: &Ritz, idx: &[usize]) -> Candidates {
+fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candidates {
     let (a, n, t) = (kr.a, kr.n, idx.len());
     let st = Mat::from_fn(a, t, |i, j| ritz.s[(i, idx[j])]);
     let mut x = Mat::<f64>::zeros(n, t);
@@ -762,6 +773,28 @@ fn validate(options: &LanczosOptions, n: usize) -> Result<(), EigenError> {
     Ok(())
 }
 
+fn validate_start(x: MatRef<'_, f64>, n: usize) -> Result<(), EigenError> {
+    if x.nrows() != n || x.ncols() == 0 {
+        return Err(EigenError::InvalidOption {
+            field: "LanczosStart::vectors",
+            value: format!("{} x {}", x.nrows(), x.ncols()),
+            expected: format!("{n} rows (the pencil's size) and at least 1 column"),
+        });
+    }
+    for j in 0..x.ncols() {
+        for i in 0..n {
+            let v = x[(i, j)];
+            if !v.is_finite() {
+                return Err(EigenError::NonFinite {
+                    field: format!("LanczosStart::vectors[({i}, {j})]"),
+                    value: v,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The block size p and Krylov basis dimension of a run on a problem of size n (before any
 /// Sturm recovery grows the basis): p = min(block_size, max((n − n_wanted)/2, 1)) and
 /// `krylov_dim`, default max(2·n_wanted, n_wanted + 20) + 3p, capped at n. The basis V and
@@ -787,9 +820,41 @@ pub fn solve_pencil(
     symbolic: &PencilSymbolic,
     options: &LanczosOptions,
 ) -> Result<EigenSolution, EigenError> {
+    solve_pencil_from(pencil, symbolic, options, &LanczosStart::default()).map(|(s, _)| s)
+}
+
+/// What [`solve_pencil_from`] starts from and what it hands back, for a sequence of related
+/// pencils (a rotor-speed sweep). The default is [`solve_pencil`]'s: a random start block, the
+/// factor dropped.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LanczosStart<'a> {
+    /// Start directions (n × q, q ≥ 1, finite): the start block is p random combinations of
+    /// these columns instead of p random vectors. Eigenvectors of a nearby pencil (the
+    /// previous speed's) put the start block near the wanted invariant subspace, so fewer
+    /// block solves are needed; the result is certified the same way (true residuals and
+    /// the Sturm count), and a block that lies in an invariant subspace deflates into
+    /// random vectors.
+    pub vectors: Option<MatRef<'a, f64>>,
+    /// Hand back the factorization of K − σM instead of dropping it before the Sturm check
+    /// (the check then factorizes beside it: two factors at the peak).
+    pub keep_factor: bool,
+}
+
+/// [`solve_pencil`] from `start`: the solution, and the factor of K − σM when
+/// `start.keep_factor` (at σ = 0 on a rotating pencil, the LDLᵀ of K_Ω that a sweep's next
+/// prestress can use as its frozen operator).
+pub fn solve_pencil_from<'s>(
+    pencil: &SymmetricPencil,
+    symbolic: &'s PencilSymbolic,
+    options: &LanczosOptions,
+    start: &LanczosStart<'_>,
+) -> Result<(EigenSolution, Option<ShiftedFactor<'s>>), EigenError> {
     let t_total = Instant::now();
     let n = pencil.n();
     validate(options, n)?;
+    if let Some(x) = start.vectors {
+        validate_start(x, n)?;
+    }
     let nev = options.n_wanted;
     let (p, ncv) = basis_size(n, options);
     if ncv < nev + 2 * p {
@@ -835,7 +900,7 @@ pub fn solve_pencil(
             total_seconds: 0.0,
         },
     };
-    kr.start()?;
+    kr.start(start.vectors)?;
     let mut target = nev;
     let mut best_unconverged;
     let mut converged_count;
@@ -874,7 +939,7 @@ pub fn solve_pencil(
             let ts = Instant::now();
             let known: Vec<f64> = (0..target).map(|j| cand.values[j]).collect();
             let top = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            kr.factor = None;
+            let kept = kr.factor.take().filter(|_| start.keep_factor);
             let sturm = match options.wanted {
                 Wanted::LowestAbove => check_band(
                     symbolic,
@@ -911,7 +976,10 @@ pub fn solve_pencil(
                 // room for the locked vectors, one fresh block and its successor
                 if t_idx.len() + 2 * kr.p <= kr.ncv {
                     let t = Instant::now();
-                    kr.factor = Some(symbolic.factorize(pencil, sigma)?);
+                    kr.factor = Some(match kept {
+                        Some(f) => f,
+                        None => symbolic.factorize(pencil, sigma)?,
+                    });
                     kr.stats.factor_seconds += t.elapsed().as_secs_f64();
                     kr.stats.sturm_recoveries += 1;
                     kr.stats.restarts += 1;
@@ -936,7 +1004,7 @@ pub fn solve_pencil(
             if options.require_sturm {
                 sturm.ensure_passed()?;
             }
-            return Ok(solution);
+            return Ok((solution, kept));
         }
         if kr.stats.restarts >= options.max_restarts {
             return Err(EigenError::NotConverged {

@@ -59,7 +59,10 @@ pub mod sturm;
 
 pub use error::EigenError;
 pub use factor::{FactorOptions, FactorizationBytes, PencilSymbolic, ShiftedFactor};
-pub use lanczos::{EigenSolution, LanczosOptions, Wanted, basis_size, solve, solve_pencil};
+pub use lanczos::{
+    EigenSolution, LanczosOptions, LanczosStart, Wanted, basis_size, solve, solve_pencil,
+    solve_pencil_from,
+};
 pub use ordering::Ordering;
 pub use pencil::{CscPattern, SymmetricCsc, SymmetricPencil};
 pub use slepc::{SlepcError, SlepcOptions, SlepcSolution, solve_slepc};
