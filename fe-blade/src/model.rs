@@ -519,7 +519,12 @@ impl BladeFeModel {
             SolveKind::Shared
         };
         let (memory, keep) = self.check_sweep_memory(omegas, n_modes, kind)?;
-        let mut memo = SweepMemo::sweep(keep);
+        // One speed (`into_modes_at`) is a single solve, with the single solve's options.
+        let mut memo = if rest.is_empty() {
+            SweepMemo::default()
+        } else {
+            SweepMemo::sweep(keep)
+        };
         let mut out = self.solve_speeds(rest, n_modes, &mut memo, progress)?;
         self.check_modes(n_modes)?;
         let rotating = self.rotating_part(last, &mut memo, progress)?;
