@@ -146,6 +146,32 @@ fn max_relative(r: &Mat<f64>, b: &Mat<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// F⁻¹ R in f32 for every column of `r`: each column scaled to unit max-norm before it is
+/// rounded to f32 (no residual underflows), solved, widened and scaled back. Returns the
+/// correction and the seconds of the f32 solve.
+fn solve_f32_scaled(
+    factor: &fe_eigen::ShiftedFactor<'_, f32>,
+    r: &Mat<f64>,
+) -> Result<(Mat<f64>, f64), BenchError> {
+    let (n, cols) = (r.nrows(), r.ncols());
+    let scale: Vec<f64> = (0..cols)
+        .map(|j| {
+            (0..n)
+                .map(|i| r[(i, j)].abs())
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE)
+        })
+        .collect();
+    let mut d = Mat::<f32>::from_fn(n, cols, |i, j| (r[(i, j)] / scale[j]) as f32);
+    let t = Instant::now();
+    factor.solve_in_place(d.as_mut())?;
+    let seconds = t.elapsed().as_secs_f64();
+    Ok((
+        Mat::from_fn(n, cols, |i, j| f64::from(d[(i, j)]) * scale[j]),
+        seconds,
+    ))
+}
+
 /// GMRES(`restart`) on A x = b with right preconditioning by the f32 factor (x = F⁻¹ y,
 /// Arnoldi on A F⁻¹ in f64, modified Gram-Schmidt, Givens rotations): the iterations until
 /// ‖b − A x‖ ≤ `tol`·‖b‖, `None` if not within `max_iter`. Returns the f32 solve seconds too.
@@ -162,15 +188,9 @@ fn gmres_f32(
     let b_norm = norm(b);
     let mut solve_seconds = f64::INFINITY;
     let mut precondition = |v: &[f64]| -> Result<Vec<f64>, BenchError> {
-        let scale = v
-            .iter()
-            .fold(0.0f64, |m, x| m.max(x.abs()))
-            .max(f64::MIN_POSITIVE);
-        let mut d = Mat::<f32>::from_fn(n, 1, |i, _| (v[i] / scale) as f32);
-        let t = Instant::now();
-        factor.solve_in_place(d.as_mut())?;
-        solve_seconds = solve_seconds.min(t.elapsed().as_secs_f64());
-        Ok((0..n).map(|i| f64::from(d[(i, 0)]) * scale).collect())
+        let (z, secs) = solve_f32_scaled(factor, &Mat::from_fn(n, 1, |i, _| v[i]))?;
+        solve_seconds = solve_seconds.min(secs);
+        Ok((0..n).map(|i| z[(i, 0)]).collect())
     };
     let mut x = vec![0.0; n];
     let mut ax = vec![0.0; n];
@@ -301,23 +321,9 @@ pub fn measure(
     let mut solve_f32_seconds = f64::INFINITY;
     let mut steps_to = None;
     for step in 1..=max_steps {
-        let scale: Vec<f64> = (0..rhs)
-            .map(|j| {
-                (0..n)
-                    .map(|i| r[(i, j)].abs())
-                    .fold(0.0, f64::max)
-                    .max(f64::MIN_POSITIVE)
-            })
-            .collect();
-        let mut d = Mat::<f32>::from_fn(n, rhs, |i, j| (r[(i, j)] / scale[j]) as f32);
-        let t = Instant::now();
-        f32_factor.solve_in_place(d.as_mut())?;
-        solve_f32_seconds = solve_f32_seconds.min(t.elapsed().as_secs_f64());
-        for j in 0..rhs {
-            for i in 0..n {
-                x[(i, j)] += f64::from(d[(i, j)]) * scale[j];
-            }
-        }
+        let (d, secs) = solve_f32_scaled(&f32_factor, &r)?;
+        solve_f32_seconds = solve_f32_seconds.min(secs);
+        x += &d;
         r = residual(&a, &b, &x)?;
         let rel = max_relative(&r, &b);
         residuals.push(rel);

@@ -145,7 +145,7 @@ pub fn sweep_kind(speeds: &[f64]) -> fe_blade::memory::SolveKind {
 }
 
 /// Bytes per GiB.
-const GIB: f64 = (1u64 << 30) as f64;
+pub const GIB: f64 = (1u64 << 30) as f64;
 
 /// The FE blade model of the configuration ([`BladeConfig::blade_description`] about the
 /// shear centre of `reference`), built once as `spec` says.

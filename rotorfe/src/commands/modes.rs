@@ -190,7 +190,7 @@ fn spinner_stage(spinner: &crate::progress::Stages, message: &str) {
 /// and the measured peak, both over the resident size at the model's build (the estimate's
 /// basis), when known.
 fn memory_summary(m: &fe_blade::solution::MemoryReport) -> Option<String> {
-    let gib = |b: u64| format!("{:.2} GiB", b as f64 / (1u64 << 30) as f64);
+    let gib = |b: u64| format!("{:.2} GiB", b as f64 / study::GIB);
     let above = match (m.measured_peak_bytes, m.baseline_resident_bytes) {
         (Some(p), Some(b)) => Some(p.saturating_sub(b)),
         _ => None,
