@@ -231,26 +231,22 @@ pub(crate) fn symmetric_mat_vec(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut
 }
 
 /// The scalar stress stiffness Σ_g ∇N_aᵀ σ_g ∇N_b V_g of element `e` for the stresses
-/// σ_g = D B̂_g u_e of the nodal displacements `u` (integration points computed once).
+/// σ_g = D B̂_g u_e of the nodal displacements `u` ([`ElementKind::point_stresses`]: no B̂
+/// formed), and u_e.
+///
+/// [`ElementKind::point_stresses`]: crate::ElementKind::point_stresses
 pub(crate) fn element_stress_stiffness_of(
     asm: &Assembler<'_>,
     e: usize,
     u: &[[f64; 3]],
 ) -> Result<(ScalarElementMatrix, SVector<f64, 24>), FeError> {
-    let mat = asm.element_material(e);
-    let pts = asm
-        .kind()
-        .integration_points(e, &asm.element_coords(e), mat)?;
     let el = &asm.mesh().elements[e];
     let ue = SVector::<f64, 24>::from_fn(|k, _| u[el[k / 3]][k % 3]);
-    let mut k = ScalarElementMatrix::zeros();
-    for p in &pts {
-        let s = mat.d * (p.b * ue);
-        let sigma = crate::material::voigt_to_stress_tensor(&[s[0], s[1], s[2], s[3], s[4], s[5]]);
-        let g = &p.gradients;
-        k += g.transpose() * sigma * g * p.volume;
-    }
-    Ok(((k + k.transpose()) * 0.5, ue))
+    let points =
+        asm.kind()
+            .point_stresses(e, &asm.element_coords(e), asm.element_material(e), &ue)?;
+    let k = crate::rotating::scalar_stress_stiffness(&points.geometry, points.stresses());
+    Ok((k, ue))
 }
 
 /// K_σ(u) u by an element loop (nothing assembled).

@@ -21,6 +21,7 @@ use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 use crate::assembly::{Assembler, mat_vec};
+use crate::element::PointGradients;
 use crate::element::mass::consistent_scalar_mass;
 use crate::error::FeError;
 use crate::hex8::{ElementMatrix, ScalarElementMatrix, expand_scalar};
@@ -162,18 +163,14 @@ pub fn element_stresses(
     (0..mesh.n_elements())
         .into_par_iter()
         .map(|e| {
-            let mat = asm.element_material(e);
-            let pts = asm
-                .kind()
-                .integration_points(e, &asm.element_coords(e), mat)?;
             let ue = element_displacements(asm, e, u);
-            Ok(pts
-                .iter()
-                .map(|p| {
-                    let s = mat.d * (p.b * ue);
-                    [s[0], s[1], s[2], s[3], s[4], s[5]]
-                })
-                .collect())
+            let points = asm.kind().point_stresses(
+                e,
+                &asm.element_coords(e),
+                asm.element_material(e),
+                &ue,
+            )?;
+            Ok(points.stresses().to_vec())
         })
         .collect()
 }
@@ -201,25 +198,35 @@ pub fn element_stress_stiffness(
     e: usize,
     stresses: &[[f64; 6]],
 ) -> Result<ElementMatrix, FeError> {
-    let mat = asm.element_material(e);
-    let pts = asm
-        .kind()
-        .integration_points(e, &asm.element_coords(e), mat)?;
-    if pts.len() != stresses.len() {
+    let geometry = asm.kind().point_gradients(e, &asm.element_coords(e))?;
+    if geometry.len() != stresses.len() {
         return Err(FeError::LengthMismatch {
             field: "stresses of one element",
             found: stresses.len(),
-            expected: pts.len(),
+            expected: geometry.len(),
         });
     }
-    let mut k = ScalarElementMatrix::zeros();
-    for (p, s) in pts.iter().zip(stresses) {
-        let sigma = crate::material::voigt_to_stress_tensor(s);
-        let g = &p.gradients;
-        k += g.transpose() * sigma * g * p.volume;
-    }
-    let k = (k + k.transpose()) * 0.5;
+    let k = scalar_stress_stiffness(&geometry, stresses);
     Ok(expand_scalar(&k, &Matrix3::identity()))
+}
+
+/// The scalar stress stiffness k_ab = Σ_g ∇N_aᵀ σ_g ∇N_b V_g (K_σ = k ⊗ I₃) of one element
+/// from its points' gradients and stresses (as many stresses as points), symmetrized.
+pub(crate) fn scalar_stress_stiffness(
+    geometry: &PointGradients,
+    stresses: &[[f64; 6]],
+) -> ScalarElementMatrix {
+    let mut k = ScalarElementMatrix::zeros();
+    for ((g, &v), s) in geometry
+        .gradients()
+        .iter()
+        .zip(geometry.volumes())
+        .zip(stresses)
+    {
+        let sigma = crate::material::voigt_to_stress_tensor(s);
+        k += g.transpose() * (sigma * g) * v;
+    }
+    (k + k.transpose()) * 0.5
 }
 
 /// Σ c_i A_i for matrices that share one pattern (the assembler's).

@@ -11,6 +11,8 @@
 //!   reorthogonalization and convergence on the true residual ‖Kx − λMx‖/(‖K‖‖x‖).
 //! - [`sturm`]: the Sturm-sequence check that no eigenvalue in the band was missed.
 //! - [`dense`]: a dense reference solver for small problems.
+//! - [`huge_pages`]: an opt-in global allocator that puts large blocks (the factor) on
+//!   transparent huge pages.
 //! - [`slepc`]: the same problem solved by SLEPc/MUMPS over MPI in a child process (the
 //!   shipped driver `scripts/slepc_modes.py`), for factors that outgrow one machine.
 //! - [`error`]: the typed errors.
@@ -51,6 +53,7 @@
 pub mod dense;
 pub mod error;
 pub mod factor;
+pub mod huge_pages;
 pub mod lanczos;
 pub mod ordering;
 pub mod pencil;

@@ -13,6 +13,11 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+/// The same allocator as the `rotorfe` binary (fe_eigen::huge_pages), so that the solves
+/// measured here are the ones the command line runs.
+#[global_allocator]
+static ALLOCATOR: fe_eigen::huge_pages::HugePageAllocator = fe_eigen::huge_pages::HugePageAllocator;
+
 use benches::calculix::{self, CCX};
 use benches::child::{run_measured, tail, which};
 use benches::error::BenchError;

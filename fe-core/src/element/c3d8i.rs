@@ -13,8 +13,9 @@
 //! B̂_g = B_g − B_α,g K_αα⁻¹ K_αu (identical algebraically), which also recovers the strains
 //! and stresses at the Gauss points including the incompatible modes.
 
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector, Vector6};
 
+use super::stress::{PointGradients, small_strain};
 use crate::element::IntegrationPoint;
 use crate::error::FeError;
 use crate::hex8::{ElementCoords, gauss_2x2x2, gradients, jacobian, strain_displacement};
@@ -47,6 +48,37 @@ fn incompatible_strain(
     out
 }
 
+/// The centre Jacobian's inverse J₀⁻¹ and det J₀ of the Taylor correction; error if
+/// det J₀ ≤ 0.
+fn centre_jacobian(
+    element: usize,
+    coords: &ElementCoords,
+) -> Result<(nalgebra::Matrix3<f64>, f64), FeError> {
+    let j0 = jacobian(coords, [0.0; 3]);
+    let det0 = j0.determinant();
+    let inverted = FeError::NonPositiveJacobian {
+        element,
+        det_j: det0,
+        point: [0.0; 3],
+    };
+    if !(det0.is_finite() && det0 > 0.0) {
+        return Err(inverted);
+    }
+    let jinv0 = j0.try_inverse().ok_or(inverted)?;
+    Ok((jinv0, det0))
+}
+
+/// The Cholesky factor of K_αα, or the named error when it is singular.
+fn alpha_stiffness_factor(
+    element: usize,
+    kaa: SMatrix<f64, 9, 9>,
+) -> Result<nalgebra::Cholesky<f64, nalgebra::Const<9>>, FeError> {
+    kaa.cholesky().ok_or(FeError::NotPositiveDefinite {
+        matrix: "C3D8I K_alpha_alpha",
+        reason: format!("element {element}: incompatible-mode stiffness is singular"),
+    })
+}
+
 /// The 8 Gauss points of C3D8I with effective (condensed) strain operators B̂ and volume
 /// weights; the compatible gradients are kept for the stress stiffness.
 pub fn integration_points(
@@ -54,20 +86,7 @@ pub fn integration_points(
     coords: &ElementCoords,
     d: &ConstitutiveMatrix,
 ) -> Result<Vec<IntegrationPoint>, FeError> {
-    let j0 = jacobian(coords, [0.0; 3]);
-    let det0 = j0.determinant();
-    if !(det0.is_finite() && det0 > 0.0) {
-        return Err(FeError::NonPositiveJacobian {
-            element,
-            det_j: det0,
-            point: [0.0; 3],
-        });
-    }
-    let jinv0 = j0.try_inverse().ok_or(FeError::NonPositiveJacobian {
-        element,
-        det_j: det0,
-        point: [0.0; 3],
-    })?;
+    let (jinv0, det0) = centre_jacobian(element, coords)?;
     // Row ↔ column convention: J[i][j] = ∂x_j/∂ξ_i, so ∇ = J⁻¹ ∂/∂ξ.
     let mut points = Vec::with_capacity(8);
     let mut ba_all = Vec::with_capacity(8);
@@ -88,13 +107,45 @@ pub fn integration_points(
         });
         ba_all.push(ba);
     }
-    let chol = kaa.cholesky().ok_or(FeError::NotPositiveDefinite {
-        matrix: "C3D8I K_alpha_alpha",
-        reason: format!("element {element}: incompatible-mode stiffness is singular"),
-    })?;
-    let x = chol.solve(&kau); // K_αα⁻¹ K_αu, 9×24
+    let x = alpha_stiffness_factor(element, kaa)?.solve(&kau); // K_αα⁻¹ K_αu, 9×24
     for (pt, ba) in points.iter_mut().zip(ba_all.iter()) {
         pt.b -= ba * x;
     }
     Ok(points)
+}
+
+/// The condensed strains ε_g = B̂_g u_e at the 8 Gauss points for element displacements `ue`
+/// (into `strains`), without forming B̂ ([`super::stress`]): α = K_αα⁻¹ Σ_g B_α,gᵀ D (B_g u_e)
+/// V_g, ε_g = B_g u_e − B_α,g α. Returns the points' gradients and volumes.
+pub(super) fn point_strains(
+    element: usize,
+    coords: &ElementCoords,
+    d: &ConstitutiveMatrix,
+    ue: &SVector<f64, 24>,
+    strains: &mut [Vector6<f64>; 8],
+) -> Result<PointGradients, FeError> {
+    let (jinv0, det0) = centre_jacobian(element, coords)?;
+    let geometry = super::stress::gauss_point_gradients(element, coords)?;
+    let mut ba_all = [SMatrix::<f64, 6, 9>::zeros(); 8];
+    let mut kaa = SMatrix::<f64, 9, 9>::zeros();
+    let mut kau_u = SVector::<f64, 9>::zeros();
+    let points = gauss_2x2x2();
+    for (k, (g, &det)) in geometry
+        .gradients()
+        .iter()
+        .zip(geometry.volumes())
+        .enumerate()
+    {
+        let ba = incompatible_strain(&jinv0, det0 / det, points[k]);
+        let dba = d * ba * det;
+        kaa += ba.transpose() * dba;
+        strains[k] = small_strain(g, ue);
+        kau_u += dba.transpose() * strains[k];
+        ba_all[k] = ba;
+    }
+    let alpha = alpha_stiffness_factor(element, kaa)?.solve(&kau_u);
+    for (eps, ba) in strains.iter_mut().zip(&ba_all) {
+        *eps -= ba * alpha;
+    }
+    Ok(geometry)
 }

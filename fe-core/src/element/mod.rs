@@ -7,11 +7,15 @@
 //! * stiffness K = Σ_g B̂_gᵀ D B̂_g V_g (+ hourglass stiffness for C3D8R),
 //! * stresses σ_g = D B̂_g u,
 //! * stress (geometric) stiffness K_σ = Σ_g G_gᵀ S(σ_g) G_g V_g (see `rotating`).
+//!
+//! The prestress iterations need only σ_g, ∇N_a and V_g; [`stress`] evaluates them from the
+//! displacement gradients without forming B̂.
 
 pub mod c3d8;
 pub mod c3d8i;
 pub mod c3d8r;
 pub mod mass;
+pub mod stress;
 
 use nalgebra::SMatrix;
 
@@ -21,6 +25,7 @@ use crate::material::ElementMaterial;
 
 pub use c3d8r::{HourglassControl, HourglassForm, HourglassModulus};
 pub use mass::MassKind;
+pub use stress::{PointGradients, PointStresses};
 
 /// One integration point of an element.
 #[derive(Debug, Clone, PartialEq)]
