@@ -81,8 +81,9 @@ pub struct MemoryEstimate {
     /// pencil); 0 at rest.
     pub prestress_bytes: u64,
     /// Sweeps only ([`Self::with_sweep_reuse`]): the previous speed's eigen factor,
-    /// eigenvectors and states, kept through the Sturm check and the next speed's prestress;
-    /// else 0.
+    /// eigenvectors and states, kept through the Sturm check and the next speed's prestress,
+    /// and the transients of the predicted Sturm count factorized beside the eigen
+    /// factorization; else 0.
     pub kept_factor_bytes: u64,
     /// The estimated peak of the solve over its resident size at the start.
     pub total_bytes: u64,
@@ -225,12 +226,17 @@ impl MemoryEstimate {
     /// the DOFs (the last rotating states, the prestress's Anderson history): the factor
     /// coexists with the Sturm check's factorization and with the next prestress (and any
     /// refactorization of it), the vectors with everything, so all of it adds to the peak of
-    /// every phase.
+    /// every phase. With the kept factor the sweep also predicts each speed's Sturm count and
+    /// factorizes it beside the eigen factorization (`fe_eigen::LanczosStart::count_shift`):
+    /// one more factorization's transients ([`Self::factorization_workspace_bytes`]) at that
+    /// moment, counted here too.
     pub fn with_sweep_reuse(mut self, n_modes: usize, extra_vectors: usize) -> Self {
         let vectors = (self.dofs as u128)
             .saturating_mul(n_modes.saturating_add(extra_vectors) as u128)
             .saturating_mul(WORD);
-        let kept = (self.factor_bytes as u128).saturating_add(vectors);
+        let kept = (self.factor_bytes as u128)
+            .saturating_add(vectors)
+            .saturating_add(self.factorization_workspace_bytes as u128);
         self.kept_factor_bytes = sat(kept);
         self.total_bytes = sat((self.total_bytes as u128).saturating_add(kept));
         self

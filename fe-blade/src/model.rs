@@ -77,6 +77,15 @@ pub(crate) struct SpeedState {
     displacement: Vec<f64>,
 }
 
+/// The edge of one speed's band: its largest eigenvalue and the Lanczos estimate of the next
+/// one above it, (rad/s)².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SpeedBand {
+    omega: f64,
+    top: f64,
+    next: f64,
+}
+
 /// What a sweep carries from one speed to the next (empty for a single solve, which then
 /// starts from scratch).
 #[derive(Default)]
@@ -94,6 +103,9 @@ pub(crate) struct SweepMemo<'m> {
     factor_omega: f64,
     /// The last speed's eigenvectors, the next Lanczos start directions.
     vectors: Option<Mat<f64>>,
+    /// The band edges of the last two speeds, oldest first: the next speed's predicted Sturm
+    /// shift ([`Self::count_shift`]).
+    bands: Vec<SpeedBand>,
 }
 
 impl SweepMemo<'_> {
@@ -105,15 +117,22 @@ impl SweepMemo<'_> {
         }
     }
 
-    /// The kept factor when it is worth freezing for the prestress at Ω: the factor of K
-    /// (a rest speed before) always, as it gives u₀ = K⁻¹ f without a factorization; a K_Ω
-    /// factor of Ω_f when (Ω/Ω_f)² ≤ [`SWEEP_FROZEN_MAX_RATIO`]. Beyond it the stress
-    /// stiffening, which grows as Ω², is too far off in the flap direction (where it
-    /// dominates the stiffness of a rotor blade) for the frozen iteration to contract.
+    /// The kept factor when it is worth freezing for the prestress at Ω: a K_Ω factor of
+    /// Ω_f when (Ω/Ω_f)² ≤ [`SWEEP_FROZEN_MAX_RATIO`]. Beyond it the stress stiffening, which
+    /// grows as Ω², is too far off in the flap direction (where it dominates the stiffness of
+    /// a rotor blade) for the frozen iteration to contract. The factor of K (a rest speed
+    /// before) is not frozen: it lacks the stiffening altogether, and on the medium Bo 105
+    /// mesh the iteration on it refactored after two wasted updates even at 7.6 rad/s; it
+    /// gives the start u₀ = K⁻¹ f instead ([`Self::rest_factor`]).
     fn frozen_factor(&self, omega: f64) -> Option<&ShiftedFactor<'_>> {
         let f = self.factor.as_ref()?;
         let w = self.factor_omega;
-        (w == 0.0 || (omega / w).powi(2) <= SWEEP_FROZEN_MAX_RATIO).then_some(f)
+        (w > 0.0 && (omega / w).powi(2) <= SWEEP_FROZEN_MAX_RATIO).then_some(f)
+    }
+
+    /// The kept factor of K (the last speed was a rest speed), for u₀ = K⁻¹ f.
+    fn rest_factor(&self) -> Option<&ShiftedFactor<'_>> {
+        self.factor.as_ref().filter(|_| self.factor_omega == 0.0)
     }
 
     /// Records a converged rotating state (keeping the last two).
@@ -152,6 +171,40 @@ impl SweepMemo<'_> {
             }
             _ => None,
         }
+    }
+}
+
+impl SweepMemo<'_> {
+    /// Records a speed's band edge (keeping the last two).
+    fn push_band(&mut self, band: SpeedBand) {
+        if self.bands.len() == 2 {
+            self.bands.remove(0);
+        }
+        self.bands.push(band);
+    }
+
+    /// The predicted Sturm shift at Ω ([`fe_eigen::LanczosStart::count_shift`]): the middle
+    /// (geometric mean) of the gap between the band's top eigenvalue and the next one, each
+    /// extrapolated linearly in Ω² through the last two speeds (Southwell: ω² ≈ ω₀² + k Ω²
+    /// for a rotating beam), or the last speed's gap as it is after one speed. `None` outside
+    /// sweeps that keep their factor (the prediction's factorization runs beside it), before
+    /// the first speed, or when the predicted gap has closed (a veering of the last mode
+    /// with the next). A wrong prediction costs a factorization, never the certificate.
+    fn count_shift(&self, omega: f64) -> Option<f64> {
+        if !(self.sweep && self.keep_factor) {
+            return None;
+        }
+        let s = omega * omega;
+        let (top, next) = match self.bands.as_slice() {
+            [.., a, b] if a.omega != b.omega => {
+                let (sa, sb) = (a.omega * a.omega, b.omega * b.omega);
+                let t = (s - sb) / (sb - sa);
+                (b.top + (b.top - a.top) * t, b.next + (b.next - a.next) * t)
+            }
+            [.., b] => (b.top, b.next),
+            [] => return None,
+        };
+        (top > 0.0 && next > top * (1.0 + 1e-3)).then(|| (top * next).sqrt())
     }
 }
 
@@ -337,7 +390,15 @@ impl BladeFeModel {
 
     fn prestress_from(&self, omega: f64, memo: &SweepMemo<'_>) -> Result<RotatingState> {
         check_omega(omega)?;
-        let start_u = memo.start_displacement(omega);
+        let mut start_u = memo.start_displacement(omega);
+        if start_u.is_none()
+            && let Some(k) = memo.rest_factor()
+        {
+            // u₀ = K⁻¹ f, the cold start, without factorizing K again
+            let f =
+                fe_core::rotating::centrifugal_load(&self.assembler, &SpinAxis::default(), omega)?;
+            start_u = Some(k.solve(&f)?);
+        }
         let defaults = PrestressOptions::default();
         let start = PrestressStart {
             symbolic: Some(&self.symbolic),
@@ -695,10 +756,17 @@ impl BladeFeModel {
         let lanczos_start = LanczosStart {
             vectors: start.map(|x| x.as_ref()),
             keep_factor: memo.keep_factor,
+            count_shift: memo.count_shift(omega),
         };
         let (mut sol, factor) =
             fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &lanczos_start)?;
         drop(pencil);
+        if memo.sweep {
+            let top = sol.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            if let Some(next) = sol.stats.sturm_count.next_estimate {
+                memo.push_band(SpeedBand { omega, top, next });
+            }
+        }
         memo.factor = factor;
         memo.factor_omega = omega;
         let eigen_seconds = t.elapsed().as_secs_f64();
@@ -839,6 +907,13 @@ fn solver_report(sol: &EigenSolution) -> SolverReport {
         sturm_single_seconds: sol.stats.sturm_count.single_seconds,
         sturm_estimate_seconds: sol.stats.sturm_count.estimate_seconds,
         sturm_double_seconds: sol.stats.sturm_count.double_seconds,
+        sturm_predicted_shift: sol.stats.sturm_count.predicted.map(|p| p.shift),
+        sturm_predicted_used: sol.stats.sturm_count.predicted.is_some_and(|p| p.used),
+        sturm_predicted_seconds: sol
+            .stats
+            .sturm_count
+            .predicted
+            .map_or(0.0, |p| p.factor_seconds),
         factor_flops: sol.factor_stats.flops,
         factor_bytes: sol.factor_stats.factor_bytes,
         ordering_seconds: sol.factor_stats.ordering_seconds,

@@ -107,6 +107,15 @@ pub struct SolverReport {
     pub sturm_estimate_seconds: f64,
     /// Seconds of the f64 factorization (part of `sturm_seconds`).
     pub sturm_double_seconds: f64,
+    /// The predicted Sturm shift a sweep factorized beside the Lanczos iterations (None: no
+    /// prediction, as in single solves; `fe_eigen::LanczosStart::count_shift`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sturm_predicted_shift: Option<f64>,
+    /// Whether that factorization's inertia was the count (false: the usual count was made).
+    pub sturm_predicted_used: bool,
+    /// Seconds of the predicted factorization (on its own thread, concurrent with the
+    /// Lanczos iterations; not part of `sturm_seconds` unless it was used and waited for).
+    pub sturm_predicted_seconds: f64,
     /// Floating-point operations of one numeric factorization.
     pub factor_flops: f64,
     /// Bytes of the numeric factor.

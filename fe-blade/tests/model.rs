@@ -176,7 +176,11 @@ fn bad_input_is_a_named_error() {
 /// stop at a relative change of 1e-6 or below; the error of the last update is at most a few
 /// times that); the sweep keeps factors here (tiny model, no limit), so some rotating speed
 /// must have done no factorization of its own, and the warm Lanczos no more block solves than
-/// the cold one at each rotating speed.
+/// the cold one at each rotating speed. The first rotating speed starts from u₀ = K⁻¹f by the
+/// rest speed's kept factor of K and factors A(u₀) once (the cold solve factors K as well).
+/// From the second speed on the Sturm count is predicted from the previous speeds' bands and
+/// factorized beside the Lanczos; on a 2-thread pool at least one such count must be the
+/// certificate (`sturm_predicted_used`), and single solves make no prediction.
 #[test]
 fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
     let b = blade();
@@ -184,9 +188,12 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
     let model = BladeFeModel::build(&b, &spec()).expect("model");
     let sweep = model.sweep(&speeds, 6).expect("sweep");
     let mut borrowed = 0;
+    let mut predicted = 0;
     for (s, &w) in sweep.iter().zip(&speeds) {
         let alone = model.modes_at(w, 6).expect("solve");
         assert!(s.solver.sturm_passed && alone.solver.sturm_passed);
+        assert!(alone.solver.sturm_predicted_shift.is_none());
+        predicted += usize::from(s.solver.sturm_predicted_used);
         for (a, c) in s.modal.modes.iter().zip(&alone.modal.modes) {
             let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
             assert!(
@@ -232,4 +239,15 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
         }
     }
     assert!(borrowed > 0, "no speed reused the previous eigen factor");
+    let first = sweep[1].prestress.expect("rotating");
+    assert_eq!(
+        first.factorizations, 1,
+        "A(u₀) only: K's factor came from the rest speed"
+    );
+    if rayon::current_num_threads() > 1 {
+        assert!(
+            predicted > 0,
+            "no predicted Sturm count was the certificate"
+        );
+    }
 }

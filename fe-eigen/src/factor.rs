@@ -55,6 +55,14 @@ pub struct FactorOptions {
     /// METIS, sequential solves were 1.5-3× faster than parallel ones for 1-8 right-hand
     /// sides, see the `solve_blocks` example).
     pub parallel_solve: bool,
+    /// Without `parallel_solve`, solve a block of right-hand sides as column groups on the
+    /// rayon threads (one group per thread, each a sequential pass over L; default true).
+    /// Each group reads the whole factor, so this trades memory traffic for the idle cores of
+    /// the sequential solve: on the 2-core box the 8-column Lanczos block solves were 10-23 %
+    /// faster (fine Bo 105 mesh at rest, 11 block solves: 4.46 and 4.74 s → 3.96 and 4.09 s;
+    /// medium 8-speed sweep: 0.39 → 0.30-0.35 s per speed), interleaved runs. One thread or
+    /// one column: the plain sequential solve.
+    pub split_block_solves: bool,
 }
 
 impl Default for FactorOptions {
@@ -65,6 +73,7 @@ impl Default for FactorOptions {
             pivot_tolerance: 1e-13,
             parallel: true,
             parallel_solve: false,
+            split_block_solves: true,
         }
     }
 }
@@ -722,6 +731,11 @@ impl<T: FactorScalar> ShiftedFactor<'_, T> {
 
     /// Solves (K − σM) X = B in place for all columns of `rhs` at once (block solve: one pass
     /// over L for all right-hand sides).
+    ///
+    /// With [`FactorOptions::split_block_solves`] (and not `parallel_solve`) the columns are
+    /// solved in groups, one per rayon thread, concurrently; the result is the same to
+    /// rounding, not bit for bit (faer's kernels order a column's sums by the block width;
+    /// tests/factor.rs bounds the difference by 1e-14 relative).
     pub fn solve_in_place(&self, rhs: MatMut<'_, T>) -> Result<(), EigenError> {
         if rhs.nrows() != self.symbolic.n {
             return Err(EigenError::DimensionMismatch {
@@ -730,6 +744,32 @@ impl<T: FactorScalar> ShiftedFactor<'_, T> {
                 found: rhs.nrows(),
             });
         }
+        let options = &self.symbolic.options;
+        let groups = if options.split_block_solves && !options.parallel_solve {
+            rayon::current_num_threads().min(rhs.ncols())
+        } else {
+            1
+        };
+        self.solve_groups(rhs, groups)
+    }
+
+    /// Solves `rhs` as `groups` column groups, halving recursively under `rayon::join`.
+    fn solve_groups(&self, rhs: MatMut<'_, T>, groups: usize) -> Result<(), EigenError> {
+        if groups <= 1 || rhs.ncols() < 2 {
+            return self.solve_block(rhs);
+        }
+        let left = groups / 2;
+        let at = rhs.ncols() * left / groups;
+        let (a, b) = rhs.split_at_col_mut(at);
+        let (ra, rb) = rayon::join(
+            || self.solve_groups(a, left),
+            || self.solve_groups(b, groups - left),
+        );
+        ra.and(rb)
+    }
+
+    /// One pass over L for all columns of `rhs` (faer's supernodal or simplicial solve).
+    fn solve_block(&self, rhs: MatMut<'_, T>) -> Result<(), EigenError> {
         let par = par_of(self.symbolic.options.parallel_solve);
         let req = self
             .symbolic

@@ -26,7 +26,8 @@ use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
 use crate::sturm::{
-    SturmCheck, SturmCount, SturmCountOptions, check_band_certified, check_interval_certified,
+    PredictedCount, SturmCheck, SturmCount, SturmCountOptions, check_band_certified,
+    check_band_with_factor, check_interval_certified, next_beyond, sturm_margin,
 };
 
 /// Which eigenvalues are wanted relative to the shift σ.
@@ -849,6 +850,15 @@ pub struct LanczosStart<'a> {
     /// Hand back the factorization of K − σM instead of dropping it before the Sturm check
     /// (the check then factorizes beside it: two factors at the peak).
     pub keep_factor: bool,
+    /// A predicted Sturm shift above the wanted band (a sweep extrapolates it from its
+    /// previous speeds): with `keep_factor`, K − count_shift·M is factorized on a second
+    /// thread while the Lanczos iterates, and its inertia is the count when the shift lies
+    /// above the converged band by the Sturm margin and the count equals the converged
+    /// eigenvalues below it ([`crate::sturm::check_band_with_factor`]); otherwise the usual
+    /// count is made. The certificate is the same either way; the prediction only decides
+    /// whether the count's factorization overlaps the iterations. Ignored without
+    /// `keep_factor`, from inside the rayon pool, and with one rayon thread.
+    pub count_shift: Option<f64>,
 }
 
 /// [`solve_pencil`] from `start`: the solution, and the factor of K − σM when
@@ -876,43 +886,94 @@ pub fn solve_pencil_from<'s>(
         });
     }
     let sigma = options.shift;
-    let t = Instant::now();
-    let factor = symbolic.factorize(pencil, sigma)?;
-    let factor_seconds = t.elapsed().as_secs_f64();
-    let count_below_shift = factor.inertia().negative;
-    let par = if symbolic.options().parallel_solve && rayon::current_num_threads() > 1 {
-        Par::rayon(0)
-    } else {
-        Par::Seq
-    };
-    let mut kr = Krylov {
-        pencil,
-        factor: Some(factor),
-        n,
-        p,
-        ncv,
-        v: Mat::zeros(n, ncv),
-        z: Mat::zeros(n, ncv),
-        h: Mat::zeros(ncv, ncv),
-        a: 0,
-        rng: SplitMix(options.seed),
-        par,
-        stats: LanczosStats {
-            restarts: 0,
-            block_solves: 0,
-            solves: 0,
-            matvecs: 0,
-            krylov_dim: ncv,
-            block_size: p,
-            sturm_recoveries: 0,
-            factor_seconds,
-            solve_seconds: 0.0,
-            sturm_seconds: 0.0,
-            sturm_count: SturmCount::double(),
-            total_seconds: 0.0,
-        },
-    };
-    kr.start(start.vectors)?;
+    // The predicted count (a sweep's): its factorization runs on its own thread, into the
+    // rayon pool, from the start: beside the factorization at σ (neither fills two cores on
+    // its own) and then beside the iterations (the block solves are sequential); it is
+    // joined at the check. Only beside a kept factor, whose memory budget has two factors at
+    // the check anyway; never from inside the rayon pool (a blocked worker could be the one
+    // the factorization needs) nor with one thread.
+    let predicted_shift = start.count_shift.filter(|s| {
+        s.is_finite()
+            && start.keep_factor
+            && rayon::current_thread_index().is_none()
+            && rayon::current_num_threads() > 1
+    });
+    std::thread::scope(|scope| {
+        let mut pending = predicted_shift.map(|shift| {
+            scope.spawn(move || {
+                let t = Instant::now();
+                let factor = symbolic.factorize(pencil, shift);
+                (shift, factor, t.elapsed().as_secs_f64())
+            })
+        });
+        let t = Instant::now();
+        let factor = symbolic.factorize(pencil, sigma)?;
+        let factor_seconds = t.elapsed().as_secs_f64();
+        let count_below_shift = factor.inertia().negative;
+        let par = if symbolic.options().parallel_solve && rayon::current_num_threads() > 1 {
+            Par::rayon(0)
+        } else {
+            Par::Seq
+        };
+        let mut kr = Krylov {
+            pencil,
+            factor: Some(factor),
+            n,
+            p,
+            ncv,
+            v: Mat::zeros(n, ncv),
+            z: Mat::zeros(n, ncv),
+            h: Mat::zeros(ncv, ncv),
+            a: 0,
+            rng: SplitMix(options.seed),
+            par,
+            stats: LanczosStats {
+                restarts: 0,
+                block_solves: 0,
+                solves: 0,
+                matvecs: 0,
+                krylov_dim: ncv,
+                block_size: p,
+                sturm_recoveries: 0,
+                factor_seconds,
+                solve_seconds: 0.0,
+                sturm_seconds: 0.0,
+                sturm_count: SturmCount::double(),
+                total_seconds: 0.0,
+            },
+        };
+        kr.start(start.vectors)?;
+        iterate(
+            &mut kr,
+            symbolic,
+            options,
+            start,
+            count_below_shift,
+            t_total,
+            &mut pending,
+        )
+    })
+}
+
+/// A predicted Sturm factorization on its own thread: (shift, factor, seconds).
+type PendingCount<'scope, 's> =
+    std::thread::ScopedJoinHandle<'scope, (f64, Result<ShiftedFactor<'s>, EigenError>, f64)>;
+
+/// The thick-restart iterations of [`solve_pencil_from`] from the start block in `kr` to the
+/// certified solution (the Sturm check with `pending`'s count when it applies).
+fn iterate<'s>(
+    kr: &mut Krylov<'_, 's>,
+    symbolic: &'s PencilSymbolic,
+    options: &LanczosOptions,
+    start: &LanczosStart<'_>,
+    count_below_shift: usize,
+    t_total: Instant,
+    pending: &mut Option<PendingCount<'_, 's>>,
+) -> Result<(EigenSolution, Option<ShiftedFactor<'s>>), EigenError> {
+    let pencil = kr.pencil;
+    let n = kr.n;
+    let nev = options.n_wanted;
+    let sigma = options.shift;
     let mut target = nev;
     let mut best_unconverged;
     let mut converged_count;
@@ -922,7 +983,7 @@ pub fn solve_pencil_from<'s>(
         }
         let ritz = rayleigh_ritz(&kr.h, kr.a, options.wanted)?;
         let t_idx: Vec<usize> = ritz.order.iter().copied().take(target.min(kr.a)).collect();
-        let cand = true_residuals(&mut kr, &ritz, &t_idx);
+        let cand = true_residuals(kr, &ritz, &t_idx);
         let is_ok = |j: usize| {
             cand.residuals[j] <= options.tolerance
                 && (options.wanted == Wanted::Nearest || ritz.theta[t_idx[j]] > 0.0)
@@ -960,8 +1021,47 @@ pub fn solve_pencil_from<'s>(
                 .filter(|t| **t != 0.0)
                 .map(|t| sigma + 1.0 / t)
                 .collect();
-            let (sturm, count) = match options.wanted {
-                Wanted::LowestAbove => check_band_certified(
+            // The predicted count, when one was factorized and it certifies the band.
+            let mut predicted = None;
+            if let Some(handle) = pending.take() {
+                let (shift, factor, seconds) = match handle.join() {
+                    Ok(r) => r,
+                    Err(panic) => std::panic::resume_unwind(panic),
+                };
+                let check = match (&factor, options.wanted) {
+                    (Ok(f), Wanted::LowestAbove) => check_band_with_factor(
+                        f,
+                        pencil,
+                        sigma,
+                        count_below_shift,
+                        top,
+                        &known,
+                        sigma,
+                        options.sturm_relative_margin,
+                    ),
+                    _ => None,
+                };
+                drop(factor);
+                predicted = Some((
+                    PredictedCount {
+                        shift,
+                        factor_seconds: seconds,
+                        used: check.is_some(),
+                    },
+                    check,
+                ));
+            }
+            let (sturm, mut count) = match (predicted, options.wanted) {
+                (Some((record, Some(check))), _) => {
+                    let mut count = SturmCount::double();
+                    count.double_seconds = record.factor_seconds;
+                    count.predicted = Some(record);
+                    let margin = sturm_margin(top, sigma, options.sturm_relative_margin, pencil);
+                    (count.next_estimate, count.relative_gap) =
+                        next_beyond(top, 1.0, &estimates, margin, options.sturm_relative_margin);
+                    (check, count)
+                }
+                (_, Wanted::LowestAbove) => check_band_certified(
                     symbolic,
                     pencil,
                     sigma,
@@ -973,7 +1073,7 @@ pub fn solve_pencil_from<'s>(
                     options.sturm_relative_margin,
                     &options.sturm_count,
                 )?,
-                Wanted::Nearest => check_interval_certified(
+                (_, Wanted::Nearest) => check_interval_certified(
                     symbolic,
                     pencil,
                     values.iter().copied().fold(f64::INFINITY, f64::min),
@@ -985,6 +1085,9 @@ pub fn solve_pencil_from<'s>(
                     &options.sturm_count,
                 )?,
             };
+            if let Some((record, None)) = predicted {
+                count.predicted = Some(record);
+            }
             kr.stats.sturm_count = count;
             kr.stats.sturm_seconds += ts.elapsed().as_secs_f64();
             let missing = sturm.count_below.saturating_sub(sturm.found_below);

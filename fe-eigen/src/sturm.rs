@@ -230,6 +230,24 @@ pub struct SturmCount {
     pub estimate_seconds: f64,
     /// Seconds of the f64 factorizations.
     pub double_seconds: f64,
+    /// A predicted shift was factorized beside the Lanczos iterations
+    /// ([`crate::LanczosStart::count_shift`]), seconds of that factorization (on its own
+    /// thread: not part of the check's wall time) and whether its count was the one used
+    /// ([`check_band_with_factor`]); `None`: no prediction was given.
+    pub predicted: Option<PredictedCount>,
+}
+
+/// The Sturm count at a predicted shift, factorized concurrently with the Lanczos iterations
+/// ([`SturmCount::predicted`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PredictedCount {
+    /// The predicted shift, (rad/s)² for a blade.
+    pub shift: f64,
+    /// Seconds of its factorization (concurrent with the Lanczos iterations).
+    pub factor_seconds: f64,
+    /// Whether its inertia certified the band; false: the shift was not above the converged
+    /// band, the counts differed or the shift was singular, and the usual count was made.
+    pub used: bool,
 }
 
 impl SturmCount {
@@ -246,6 +264,7 @@ impl SturmCount {
             single_seconds: 0.0,
             estimate_seconds: 0.0,
             double_seconds: 0.0,
+            predicted: None,
         }
     }
 
@@ -282,6 +301,7 @@ impl SturmCount {
             single_seconds: self.single_seconds + other.single_seconds,
             estimate_seconds: self.estimate_seconds + other.estimate_seconds,
             double_seconds: self.double_seconds + other.double_seconds,
+            predicted: self.predicted.or(other.predicted),
         }
     }
 }
@@ -483,12 +503,7 @@ fn place_and_count(
     options: &SturmCountOptions,
 ) -> Result<(f64, usize, SturmCount), EigenError> {
     let margin = sturm_margin(edge, sigma, relative_margin, pencil);
-    let next = estimates
-        .iter()
-        .copied()
-        .filter(|v| v.is_finite() && direction * (v - edge) > margin)
-        .min_by(|a, b| (direction * (a - edge)).total_cmp(&(direction * (b - edge))));
-    let relative_gap = next.map(|v| (v - edge).abs() / (margin / relative_margin));
+    let (next, relative_gap) = next_beyond(edge, direction, estimates, margin, relative_margin);
     let mut placed = None;
     if let (Some(next), SturmPrecision::Single) = (next, options.precision) {
         let shift = 0.5 * (edge + next);
@@ -508,6 +523,27 @@ fn place_and_count(
     report.next_estimate = next;
     report.relative_gap = relative_gap;
     Ok((shift, count, report))
+}
+
+/// The nearest of `estimates` beyond `edge` (above for `direction` = 1, below for −1) by more
+/// than `margin`, and its gap to `edge` relative to `margin` / `relative_margin` (|edge| in
+/// the usual case): what [`SturmCount::next_estimate`] and [`SturmCount::relative_gap`] hold.
+pub(crate) fn next_beyond(
+    edge: f64,
+    direction: f64,
+    estimates: &[f64],
+    margin: f64,
+    relative_margin: f64,
+) -> (Option<f64>, Option<f64>) {
+    let next = estimates
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite() && direction * (v - edge) > margin)
+        .min_by(|a, b| (direction * (a - edge)).total_cmp(&(direction * (b - edge))));
+    (
+        next,
+        next.map(|v| (v - edge).abs() / (margin / relative_margin)),
+    )
 }
 
 /// The margin used above (below) an eigenvalue λ for a Sturm shift:
@@ -617,6 +653,45 @@ pub fn check_band_certified(
         },
         report,
     ))
+}
+
+/// [`check_band`] with the count from a factor made beforehand, at a shift chosen before the
+/// band was known (a sweep's prediction from its previous speeds, factorized while the
+/// Lanczos iterated): the check when the factor's shift lies above `top` by at least the
+/// [`sturm_margin`] and its inertia equals `count_below_lower` plus the `known` eigenvalues in
+/// [`lower_shift`, shift), so that it certifies the band as the usual count does (and no
+/// more is claimed: every eigenvalue below the shift is known). `None` when the shift is
+/// below that, or when the counts differ (an eigenvalue between `top` and the shift, or a
+/// missed one): then the usual [`check_band_certified`] decides.
+#[allow(clippy::too_many_arguments)]
+pub fn check_band_with_factor(
+    factor: &ShiftedFactor<'_>,
+    pencil: &SymmetricPencil,
+    lower_shift: f64,
+    count_below_lower: usize,
+    top: f64,
+    known: &[f64],
+    sigma: f64,
+    relative_margin: f64,
+) -> Option<SturmCheck> {
+    let shift = factor.shift();
+    if !(top.is_finite() && shift >= top + sturm_margin(top, sigma, relative_margin, pencil)) {
+        return None;
+    }
+    let found_below = count_below_lower
+        + known
+            .iter()
+            .filter(|&&v| v >= lower_shift && v < shift)
+            .count();
+    let count_below = factor.inertia().negative;
+    (count_below == found_below).then_some(SturmCheck {
+        lower_shift,
+        count_below_lower,
+        shift,
+        count_below,
+        found_below,
+        passed: true,
+    })
 }
 
 /// Checks that no eigenvalue in [`bottom` − margin, `top` + margin) is missing from `known`

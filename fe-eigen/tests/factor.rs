@@ -369,3 +369,54 @@ fn metis_orderings_on_many_threads_equal_the_serial_one() {
         }
     });
 }
+
+// Reference: the same factor's solve of the whole block in one pass (split off). The column
+// groups of `split_block_solves` (run on a 2-thread pool so that they really split, 1 to 9
+// columns) must give each column as the one-pass solve does, to 1e-14 relative (not bit for
+// bit: faer orders a column's sums by the width of the block; measured 9e-16).
+#[test]
+fn split_block_solves_match_the_one_pass_solve() {
+    let mut r = rng(11);
+    let n = 300;
+    let k = random_spd(n, 4, 0.5, &mut r);
+    let m = random_spd(n, 2, 1.0, &mut r);
+    let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .expect("pool");
+    for kernel in [FactorKernel::Supernodal, FactorKernel::Simplicial] {
+        let one_pass = FactorOptions {
+            ordering: Ordering::Metis,
+            kernel,
+            split_block_solves: false,
+            ..Default::default()
+        };
+        let split = FactorOptions {
+            split_block_solves: true,
+            ..one_pass.clone()
+        };
+        let sym_one = PencilSymbolic::analyze(&pencil, &one_pass).expect("analyze");
+        let sym_split = PencilSymbolic::analyze(&pencil, &split).expect("analyze");
+        let f_one = sym_one.factorize(&pencil, 0.3).expect("factor");
+        let f_split = sym_split.factorize(&pencil, 0.3).expect("factor");
+        for cols in [1usize, 2, 3, 8, 9] {
+            let b = Mat::from_fn(n, cols, |i, j| ((i * 7 + j * 13) % 17) as f64 - 8.0);
+            let mut x_one = b.clone();
+            f_one.solve_in_place(x_one.as_mut()).expect("solve");
+            let mut x_split = b.clone();
+            pool.install(|| f_split.solve_in_place(x_split.as_mut()))
+                .expect("solve");
+            for j in 0..cols {
+                let scale = (0..n).map(|i| x_one[(i, j)].abs()).fold(0.0, f64::max);
+                for i in 0..n {
+                    let d = (x_one[(i, j)] - x_split[(i, j)]).abs();
+                    assert!(
+                        d <= 1e-14 * scale,
+                        "{kernel:?}, {cols} columns, ({i}, {j}): {d:e}"
+                    );
+                }
+            }
+        }
+    }
+}

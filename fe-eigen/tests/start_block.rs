@@ -69,6 +69,7 @@ fn previous_eigenvectors_as_start_give_the_same_modes() {
         let start = LanczosStart {
             vectors: Some(first.vectors.as_ref()),
             keep_factor: false,
+            count_shift: None,
         };
         let (warm, _) = solve_pencil_from(&p2, &symbolic, &options, &start).expect("warm");
         println!(
@@ -106,6 +107,7 @@ fn an_invariant_start_block_deflates_and_still_finds_every_mode() {
         let start = LanczosStart {
             vectors: Some(x),
             keep_factor: false,
+            count_shift: None,
         };
         let (again, _) = solve_pencil_from(&pencil, &symbolic, &options, &start).expect("warm");
         check_against_dense(&k1, &m, &again.values, &again);
@@ -128,6 +130,7 @@ fn the_kept_factor_solves_k_minus_sigma_m() {
     let start = LanczosStart {
         vectors: None,
         keep_factor: true,
+        count_shift: None,
     };
     let (sol, factor) = solve_pencil_from(&pencil, &symbolic, &options, &start).expect("solve");
     let factor = factor.expect("kept factor");
@@ -166,6 +169,7 @@ fn bad_start_blocks_are_named_errors() {
         &LanczosStart {
             vectors: Some(short.as_ref()),
             keep_factor: false,
+            count_shift: None,
         },
     )
     .unwrap_err();
@@ -186,6 +190,7 @@ fn bad_start_blocks_are_named_errors() {
         &LanczosStart {
             vectors: Some(bad.as_ref()),
             keep_factor: false,
+            count_shift: None,
         },
     )
     .unwrap_err();
@@ -194,4 +199,72 @@ fn bad_start_blocks_are_named_errors() {
         e.to_string().contains("LanczosStart::vectors[(5, 1)]"),
         "{e}"
     );
+}
+
+/// A predicted Sturm shift (`LanczosStart::count_shift`) factorized beside the iterations:
+/// placed in the gap above the band (the dense reference's midpoint of λ_n and λ_{n+1}) its
+/// inertia is the certificate (`predicted.used`); placed below the band's top, or above
+/// λ_{n+1} (an eigenvalue between the band and the shift), it is not used and the usual
+/// count decides. Every variant gives the same eigenvalues as the solve without a
+/// prediction (the same iterations: bit for bit) and a passed check; against the dense
+/// reference as `check_against_dense`.
+#[test]
+fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
+    let (n, nev) = (240usize, 8usize);
+    let (k, _, m) = pencils(n, 21);
+    let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
+    let options = LanczosOptions {
+        n_wanted: nev,
+        block_size: 4,
+        factor: FactorOptions {
+            ordering: fe_eigen::Ordering::Metis,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+    let sym = PencilSymbolic::analyze(&pencil, &options.factor).expect("analyze");
+    let keep = LanczosStart {
+        keep_factor: true,
+        ..Default::default()
+    };
+    let (plain, _) = solve_pencil_from(&pencil, &sym, &options, &keep).expect("plain");
+    assert!(plain.stats.sturm_count.predicted.is_none());
+    let (top, next) = (reference.values[nev - 1], reference.values[nev]);
+    let concurrent = rayon::current_num_threads() > 1;
+    for (shift, certifies) in [
+        (0.5 * (top + next), true),
+        (0.5 * (reference.values[nev - 2] + top), false),
+        (0.5 * (next + reference.values[nev + 1]), false),
+    ] {
+        let start = LanczosStart {
+            count_shift: Some(shift),
+            ..keep
+        };
+        let (sol, kept) = solve_pencil_from(&pencil, &sym, &options, &start).expect("solve");
+        assert!(kept.is_some());
+        check_against_dense(&k, &m, &sol.values, &sol);
+        assert_eq!(sol.values, plain.values, "shift {shift}");
+        let predicted = sol.stats.sturm_count.predicted;
+        if concurrent {
+            let p = predicted.expect("a prediction was factorized");
+            assert_eq!(p.shift, shift);
+            assert_eq!(p.used, certifies, "shift {shift}: {:?}", sol.sturm);
+            if certifies {
+                assert_eq!(sol.sturm.shift, shift);
+                assert_eq!(sol.sturm.count_below, nev);
+            } else {
+                assert!(sol.sturm.shift < next, "the usual count: {:?}", sol.sturm);
+            }
+        } else {
+            assert!(predicted.is_none(), "one thread: no concurrent count");
+        }
+    }
+    // Without keep_factor the prediction is ignored (one factor at the check).
+    let start = LanczosStart {
+        count_shift: Some(0.5 * (top + next)),
+        ..Default::default()
+    };
+    let (sol, _) = solve_pencil_from(&pencil, &sym, &options, &start).expect("solve");
+    assert!(sol.stats.sturm_count.predicted.is_none());
 }
