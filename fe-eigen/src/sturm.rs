@@ -630,11 +630,7 @@ pub fn check_band_certified(
         relative_margin,
         options,
     )?;
-    let found_below = count_below_lower
-        + known
-            .iter()
-            .filter(|&&v| v >= lower_shift && v < shift)
-            .count();
+    let found_below = found_below(count_below_lower, known, lower_shift, shift);
     if count != found_below && report.precision == SturmPrecision::Single {
         let t = Instant::now();
         count = count_below(symbolic, pencil, shift)?;
@@ -653,6 +649,16 @@ pub fn check_band_certified(
         },
         report,
     ))
+}
+
+/// The eigenvalues a band check expects below `shift`: `count_below_lower` below
+/// `lower_shift` plus the `known` ones in [`lower_shift`, `shift`).
+fn found_below(count_below_lower: usize, known: &[f64], lower_shift: f64, shift: f64) -> usize {
+    count_below_lower
+        + known
+            .iter()
+            .filter(|&&v| v >= lower_shift && v < shift)
+            .count()
 }
 
 /// [`check_band`] with the count from a factor made beforehand, at a shift chosen before the
@@ -678,11 +684,7 @@ pub fn check_band_with_factor(
     if !(top.is_finite() && shift >= top + sturm_margin(top, sigma, relative_margin, pencil)) {
         return None;
     }
-    let found_below = count_below_lower
-        + known
-            .iter()
-            .filter(|&&v| v >= lower_shift && v < shift)
-            .count();
+    let found_below = found_below(count_below_lower, known, lower_shift, shift);
     let count_below = factor.inertia().negative;
     (count_below == found_below).then_some(SturmCheck {
         lower_shift,
@@ -774,11 +776,7 @@ pub fn check_interval_certified(
     report.double_seconds += t.elapsed().as_secs_f64();
     report.precision = SturmPrecision::Double;
     report.fallback = report.fallback.or(Some(SturmFallback::CheckFailed));
-    let found_below = count_lower
-        + known
-            .iter()
-            .filter(|&&v| v >= lower && v < check.shift)
-            .count();
+    let found_below = found_below(count_lower, known, lower, check.shift);
     let count = if top_report.precision == SturmPrecision::Double {
         check.count_below
     } else {
