@@ -59,6 +59,7 @@ pub mod slepc_backend;
 pub mod solution;
 pub mod sparse;
 pub mod spec;
+pub mod sweep;
 
 pub use blade::{BeamReference, BladeDescription};
 pub use error::BladeFeError;
