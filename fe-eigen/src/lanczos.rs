@@ -857,7 +857,8 @@ pub struct LanczosStart<'a> {
     /// eigenvalues below it ([`crate::sturm::check_band_with_factor`]); otherwise the usual
     /// count is made. The certificate is the same either way; the prediction only decides
     /// whether the count's factorization overlaps the iterations. Ignored without
-    /// `keep_factor`, from inside the rayon pool, and with one rayon thread.
+    /// `keep_factor`, for [`Wanted::Nearest`] (an interval needs two counts), from inside the
+    /// rayon pool, and with one rayon thread.
     pub count_shift: Option<f64>,
 }
 
@@ -895,6 +896,7 @@ pub fn solve_pencil_from<'s>(
     let predicted_shift = start.count_shift.filter(|s| {
         s.is_finite()
             && start.keep_factor
+            && options.wanted == Wanted::LowestAbove
             && rayon::current_thread_index().is_none()
             && rayon::current_num_threads() > 1
     });
@@ -1021,15 +1023,17 @@ fn iterate<'s>(
                 .filter(|t| **t != 0.0)
                 .map(|t| sigma + 1.0 / t)
                 .collect();
-            // The predicted count, when one was factorized and it certifies the band.
-            let mut predicted = None;
+            // The predicted count, when one was factorized: its record, and the check when
+            // its inertia certifies the band.
+            let mut record = None;
+            let mut ready = None;
             if let Some(handle) = pending.take() {
                 let (shift, factor, seconds) = match handle.join() {
                     Ok(r) => r,
                     Err(panic) => std::panic::resume_unwind(panic),
                 };
-                let check = match (&factor, options.wanted) {
-                    (Ok(f), Wanted::LowestAbove) => check_band_with_factor(
+                ready = factor.as_ref().ok().and_then(|f| {
+                    check_band_with_factor(
                         f,
                         pencil,
                         sigma,
@@ -1038,30 +1042,26 @@ fn iterate<'s>(
                         &known,
                         sigma,
                         options.sturm_relative_margin,
-                    ),
-                    _ => None,
-                };
+                    )
+                });
+                // freed before any usual count factorizes
                 drop(factor);
-                predicted = Some((
-                    PredictedCount {
-                        shift,
-                        factor_seconds: seconds,
-                        used: check.is_some(),
-                    },
-                    check,
-                ));
+                record = Some(PredictedCount {
+                    shift,
+                    factor_seconds: seconds,
+                    used: ready.is_some(),
+                });
             }
-            let (sturm, mut count) = match (predicted, options.wanted) {
-                (Some((record, Some(check))), _) => {
+            let (sturm, mut count) = match (ready, options.wanted) {
+                (Some(check), _) => {
                     let mut count = SturmCount::double();
-                    count.double_seconds = record.factor_seconds;
-                    count.predicted = Some(record);
+                    count.double_seconds = record.map_or(0.0, |r| r.factor_seconds);
                     let margin = sturm_margin(top, sigma, options.sturm_relative_margin, pencil);
                     (count.next_estimate, count.relative_gap) =
                         next_beyond(top, 1.0, &estimates, margin, options.sturm_relative_margin);
                     (check, count)
                 }
-                (_, Wanted::LowestAbove) => check_band_certified(
+                (None, Wanted::LowestAbove) => check_band_certified(
                     symbolic,
                     pencil,
                     sigma,
@@ -1073,7 +1073,7 @@ fn iterate<'s>(
                     options.sturm_relative_margin,
                     &options.sturm_count,
                 )?,
-                (_, Wanted::Nearest) => check_interval_certified(
+                (None, Wanted::Nearest) => check_interval_certified(
                     symbolic,
                     pencil,
                     values.iter().copied().fold(f64::INFINITY, f64::min),
@@ -1085,9 +1085,7 @@ fn iterate<'s>(
                     &options.sturm_count,
                 )?,
             };
-            if let Some((record, None)) = predicted {
-                count.predicted = Some(record);
-            }
+            count.predicted = record;
             kr.stats.sturm_count = count;
             kr.stats.sturm_seconds += ts.elapsed().as_secs_f64();
             let missing = sturm.count_below.saturating_sub(sturm.found_below);

@@ -125,7 +125,8 @@ pub(super) fn point_strains(
     strains: &mut [Vector6<f64>; 8],
 ) -> Result<PointGradients, FeError> {
     let (jinv0, det0) = centre_jacobian(element, coords)?;
-    let geometry = super::stress::gauss_point_gradients(element, coords)?;
+    // the compatible gradients at the 8 Gauss points, as C3D8's
+    let geometry = super::ElementKind::C3D8.point_gradients(element, coords)?;
     let mut ba_all = [SMatrix::<f64, 6, 9>::zeros(); 8];
     let mut kaa = SMatrix::<f64, 9, 9>::zeros();
     let mut kau_u = SVector::<f64, 9>::zeros();

@@ -162,14 +162,6 @@ impl ElementKind {
     }
 }
 
-/// Gradients and volume weights of the 8 Gauss points, for [`super::c3d8i`].
-pub(super) fn gauss_point_gradients(
-    element: usize,
-    coords: &ElementCoords,
-) -> Result<PointGradients, FeError> {
-    ElementKind::C3D8.point_gradients(element, coords)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
