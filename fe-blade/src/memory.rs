@@ -82,8 +82,9 @@ pub struct MemoryEstimate {
     pub prestress_bytes: u64,
     /// Sweeps only ([`Self::with_sweep_reuse`]): the previous speed's eigen factor,
     /// eigenvectors and states, kept through the Sturm check and the next speed's prestress,
-    /// and the transients of the predicted Sturm count factorized beside the eigen
-    /// factorization; else 0.
+    /// the transients of the predicted Sturm count factorized beside the eigen
+    /// factorization, and the two matrices every speed shares (M_Ω and the pencils' M);
+    /// else 0.
     pub kept_factor_bytes: u64,
     /// The estimated peak of the solve over its resident size at the start.
     pub total_bytes: u64,
@@ -229,13 +230,20 @@ impl MemoryEstimate {
     /// every phase. With the kept factor the sweep also predicts each speed's Sturm count and
     /// factorizes it beside the eigen factorization (`fe_eigen::LanczosStart::count_shift`):
     /// one more factorization's transients ([`Self::factorization_workspace_bytes`]) at that
-    /// moment, counted here too.
+    /// moment, counted here too. So are the two matrices such a sweep keeps for all its
+    /// speeds, M_Ω with the unit centrifugal load and the eigen pencils' validated M (each
+    /// values and a pattern; counted in full at every phase, an overestimate of the
+    /// prestress phase, which counted its own M_Ω already).
     pub fn with_sweep_reuse(mut self, n_modes: usize, extra_vectors: usize) -> Self {
         let vectors = (self.dofs as u128)
-            .saturating_mul(n_modes.saturating_add(extra_vectors) as u128)
+            .saturating_mul(n_modes.saturating_add(extra_vectors.saturating_add(1)) as u128)
             .saturating_mul(WORD);
+        let matrix = (self.matrix_entries as u128)
+            .saturating_mul(2 * WORD)
+            .saturating_add((self.dofs as u128).saturating_mul(WORD));
         let kept = (self.factor_bytes as u128)
             .saturating_add(vectors)
+            .saturating_add(matrix.saturating_mul(2))
             .saturating_add(self.factorization_workspace_bytes as u128);
         self.kept_factor_bytes = sat(kept);
         self.total_bytes = sat((self.total_bytes as u128).saturating_add(kept));

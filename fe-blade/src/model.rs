@@ -4,7 +4,9 @@
 //! High level: [`BladeFeModel::build`] meshes the blade, builds the materials, the DOF map,
 //! K and M and the symbolic analysis of the pencil once; [`BladeFeModel::modes_at`] and
 //! [`BladeFeModel::sweep`] solve at any rotor speed, each returning an [`FeSolution`] that
-//! shares the mesh. A sweep reuses from each speed what the next can use:
+//! shares the mesh. A sweep solves its rest speeds first and then its rotating speeds from the
+//! highest down ([`crate::sweep::solve_order`]; the results come in the caller's order), and
+//! reuses from each speed what the next can use:
 //!
 //! * the prestress start: the last two converged rotating states extrapolated in Ω² (after a
 //!   rest speed, u₀ = K⁻¹ f by its kept factor of K);
@@ -37,10 +39,12 @@ use faer::sparse::SparseColMat;
 use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;
 use fe_core::element::MassKind;
-use fe_core::rotating::{PrestressOptions, PrestressStart, RotatingState, SpinAxis};
+use fe_core::rotating::{
+    CentrifugalTerms, PrestressOptions, PrestressStart, RotatingState, SpinAxis,
+};
 use fe_eigen::{
     EigenSolution, FactorOptions, LanczosOptions, LanczosStart, Ordering, PencilSymbolic,
-    SymmetricPencil,
+    SharedMass, SymmetricPencil,
 };
 use fe_mesh::{BladeMesh, BladeMeshSpec};
 
@@ -57,7 +61,7 @@ use crate::spec::FeSpec;
 pub use crate::sweep::{
     SWEEP_ANDERSON_DEPTH, SWEEP_FROZEN_MAX_RATIO, SWEEP_PRESTRESS_TOLERANCE, SWEEP_REFACTOR_RATIO,
 };
-use crate::sweep::{SpeedBand, SpeedState, SweepMemo};
+use crate::sweep::{SpeedBand, SpeedState, SweepMemo, solve_order};
 
 /// The FE model of one blade: mesh, materials, DOFs, K, M and the symbolic analysis, built
 /// once.
@@ -260,14 +264,20 @@ impl BladeFeModel {
 
     fn prestress_from(&self, omega: f64, memo: &SweepMemo<'_>) -> Result<RotatingState> {
         check_omega(omega)?;
+        let assembled;
+        let terms = match &memo.centrifugal {
+            Some(terms) => terms,
+            None => {
+                assembled = CentrifugalTerms::assemble(&self.assembler, SpinAxis::default())?;
+                &assembled
+            }
+        };
         let mut start_u = memo.start_displacement(omega);
         if start_u.is_none()
             && let Some(k) = memo.rest_factor()
         {
             // u₀ = K⁻¹ f, the cold start, without factorizing K again
-            let f =
-                fe_core::rotating::centrifugal_load(&self.assembler, &SpinAxis::default(), omega)?;
-            start_u = Some(k.solve(&f)?);
+            start_u = Some(k.solve(&terms.load(omega)?)?);
         }
         let defaults = PrestressOptions::default();
         let start = PrestressStart {
@@ -275,10 +285,10 @@ impl BladeFeModel {
             displacement: start_u.as_deref(),
             factor: memo.frozen_factor(omega),
         };
-        Ok(RotatingState::stress_stiffened_from(
+        Ok(RotatingState::stress_stiffened_on(
             &self.assembler,
             &self.stiffness,
-            SpinAxis::default(),
+            terms,
             omega,
             &PrestressOptions {
                 factor: factor_options(&self.spec),
@@ -366,9 +376,10 @@ impl BladeFeModel {
             .ok_or_else(|| BladeFeError::invalid("rotor speeds", "none", "at least one speed"))
     }
 
-    /// The lowest `n_modes` modes at each rotor speed of `omegas` (rad/s, each ≥ 0, in the
-    /// order given), on this one model, each speed reusing the previous speeds' states,
-    /// eigen factor and eigenvectors (module documentation).
+    /// The lowest `n_modes` modes at each rotor speed of `omegas` (rad/s, each ≥ 0; the
+    /// results in the order given), on this one model, each speed reusing the states, eigen
+    /// factor and eigenvectors of the speeds solved before it: the rest speeds first, then
+    /// the rotating ones from the highest down (module documentation).
     pub fn sweep(&self, omegas: &[f64], n_modes: usize) -> Result<Vec<FeSolution>> {
         self.sweep_with(omegas, n_modes, &())
     }
@@ -383,11 +394,10 @@ impl BladeFeModel {
         check_speeds(omegas)?;
         let (memory, keep) = self.check_sweep_memory(omegas, n_modes, SolveKind::Shared)?;
         let mut memo = SweepMemo::sweep(keep);
-        let mut out = self.solve_speeds(omegas, n_modes, &mut memo, progress)?;
-        for sol in &mut out {
-            sol.memory = measured(memory.clone());
-        }
-        Ok(out)
+        let mut slots: Vec<Option<FeSolution>> = omegas.iter().map(|_| None).collect();
+        let order = solve_order(omegas);
+        self.solve_speeds(omegas, &order, n_modes, &mut memo, progress, &mut slots)?;
+        in_callers_order(slots, &memory)
     }
 
     /// The memory check of a sweep, and whether each speed's eigen factor may be kept for
@@ -416,20 +426,22 @@ impl BladeFeModel {
         Ok((memory, true))
     }
 
-    /// The speeds in order on the shared matrices, each carrying what the next may reuse in
-    /// `memo` (the rotating states, the eigen factor, the eigenvectors).
+    /// The speeds `omegas[i]` for i in `order` on the shared matrices, each carrying what the
+    /// next may reuse in `memo` (the rotating states, the eigen factor, the eigenvectors),
+    /// into `slots[i]`.
     fn solve_speeds<'m>(
         &'m self,
         omegas: &[f64],
+        order: &[usize],
         n_modes: usize,
         memo: &mut SweepMemo<'m>,
         progress: &dyn Progress,
-    ) -> Result<Vec<FeSolution>> {
-        let mut out = Vec::with_capacity(omegas.len() + 1);
-        for &omega in omegas {
-            out.push(self.solve_speed(omega, n_modes, memo, progress)?);
+        slots: &mut [Option<FeSolution>],
+    ) -> Result<()> {
+        for &i in order {
+            slots[i] = Some(self.solve_speed(omegas[i], n_modes, memo, progress)?);
         }
-        Ok(out)
+        Ok(())
     }
 
     /// [`Self::sweep_with`] consuming the model: the last speed's pencil takes K and M
@@ -441,9 +453,11 @@ impl BladeFeModel {
         progress: &dyn Progress,
     ) -> Result<Vec<FeSolution>> {
         check_speeds(omegas)?;
-        let (&last, rest) = omegas
+        let order = solve_order(omegas);
+        let (&last_index, rest) = order
             .split_last()
             .ok_or_else(|| BladeFeError::invalid("rotor speeds", "none", "at least one speed"))?;
+        let last = omegas[last_index];
         let kind = if rest.is_empty() {
             SolveKind::Consuming
         } else {
@@ -456,7 +470,8 @@ impl BladeFeModel {
         } else {
             SweepMemo::sweep(keep)
         };
-        let mut out = self.solve_speeds(rest, n_modes, &mut memo, progress)?;
+        let mut slots: Vec<Option<FeSolution>> = omegas.iter().map(|_| None).collect();
+        self.solve_speeds(omegas, rest, n_modes, &mut memo, progress, &mut slots)?;
         self.check_modes(n_modes)?;
         let rotating = self.rotating_part(last, &mut memo, progress)?;
         let start_vectors = memo.vectors.take();
@@ -471,12 +486,12 @@ impl BladeFeModel {
             None => k_elastic,
         };
         let mut memo = SweepMemo::default();
-        out.push(self.eigen_part(
+        slots[last_index] = Some(self.eigen_part(
             last,
             n_modes,
             EigenInput {
                 k,
-                m,
+                m: PencilMass::Owned(m),
                 prestress: rotating.report,
                 timings: rotating.timings,
                 start: start_vectors.as_ref(),
@@ -484,10 +499,7 @@ impl BladeFeModel {
             &mut memo,
             progress,
         )?);
-        for sol in &mut out {
-            sol.memory = measured(memory.clone());
-        }
-        Ok(out)
+        in_callers_order(slots, &memory)
     }
 
     pub(crate) fn check_modes(&self, n_modes: usize) -> Result<()> {
@@ -522,12 +534,16 @@ impl BladeFeModel {
             None => self.stiffness.clone(),
         };
         let start = memo.vectors.take();
+        let m = match &memo.mass {
+            Some(shared) => PencilMass::Shared(shared.clone()),
+            None => PencilMass::Owned(self.mass.clone()),
+        };
         self.eigen_part(
             omega,
             n_modes,
             EigenInput {
                 k,
-                m: self.mass.clone(),
+                m,
                 prestress: rotating.report,
                 timings: rotating.timings,
                 start: start.as_ref(),
@@ -564,12 +580,16 @@ impl BladeFeModel {
         progress.stage(&format!("centrifugal prestress, Omega = {omega:.2} rad/s"));
         let t = Instant::now();
         let warm_start = memo.states.last().is_some_and(|p| p.omega > 0.0);
-        let state = self.prestress_from(omega, memo)?;
+        if memo.keep_factor && memo.centrifugal.is_none() {
+            memo.centrifugal = Some(CentrifugalTerms::assemble(
+                &self.assembler,
+                SpinAxis::default(),
+            )?);
+        }
+        let mut state = self.prestress_from(omega, memo)?;
         memo.factor = None;
-        let k_rot = self.rotating_stiffness(&state)?;
         let tip = state.mean_displacement(&self.mesh.mesh.node_sets["tip"])?;
         let force = state.root_axial_force([1.0, 0.0, 0.0])?;
-        timings.prestress = t.elapsed().as_secs_f64();
         let report = PrestressReport {
             omega_rad_s: omega,
             tip_displacement_m: tip,
@@ -583,9 +603,11 @@ impl BladeFeModel {
         if memo.sweep {
             memo.push(SpeedState {
                 omega,
-                displacement: state.displacement,
+                displacement: std::mem::take(&mut state.displacement),
             });
         }
+        let k_rot = state.into_rotating_stiffness(&self.stiffness)?;
+        timings.prestress = t.elapsed().as_secs_f64();
         Ok(RotatingPart {
             stiffness: Some(k_rot),
             report: Some(report),
@@ -616,7 +638,13 @@ impl BladeFeModel {
             "shift-invert Lanczos ({n_dofs} DOFs, {n_modes} modes, Omega = {omega:.2} rad/s)"
         ));
         let t = Instant::now();
-        let pencil = SymmetricPencil::from_matrices(k, m)?;
+        let pencil = match m {
+            PencilMass::Owned(m) => SymmetricPencil::from_matrices(k, m)?,
+            PencilMass::Shared(m) => SymmetricPencil::with_shared_mass(k, &m)?,
+        };
+        if memo.keep_factor && memo.mass.is_none() {
+            memo.mass = Some(pencil.shared_mass());
+        }
         let options = LanczosOptions {
             n_wanted: n_modes,
             block_size: self.spec.block_size,
@@ -696,11 +724,39 @@ pub(crate) struct RotatingPart {
 /// timings so far, the start directions.
 struct EigenInput<'a> {
     k: SparseColMat<usize, f64>,
-    m: SparseColMat<usize, f64>,
+    m: PencilMass,
     prestress: Option<PrestressReport>,
     timings: Timings,
     /// Start directions of the Lanczos (the previous speed's eigenvectors).
     start: Option<&'a Mat<f64>>,
+}
+
+/// The M of one speed's eigen pencil: a copy of the model's, or (in a sweep, after the first
+/// speed) the one validated at the first speed.
+enum PencilMass {
+    Owned(SparseColMat<usize, f64>),
+    Shared(SharedMass),
+}
+
+/// A sweep's solutions in the caller's order, each with the memory report measured now.
+fn in_callers_order(
+    slots: Vec<Option<FeSolution>>,
+    memory: &MemoryReport,
+) -> Result<Vec<FeSolution>> {
+    slots
+        .into_iter()
+        .map(|s| {
+            let mut sol = s.ok_or_else(|| {
+                BladeFeError::invalid(
+                    "rotor speeds",
+                    "a speed left unsolved",
+                    "every speed solved",
+                )
+            })?;
+            sol.memory = measured(memory.clone());
+            Ok(sol)
+        })
+        .collect()
 }
 
 /// The report with the peak resident size measured now.

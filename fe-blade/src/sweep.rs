@@ -1,7 +1,9 @@
 //! What a rotor-speed sweep carries from one speed to the next ([`crate::BladeFeModel::sweep`]),
-//! and the constants that tune it. Every speed is still certified on its own; this only
-//! decides where each speed starts:
+//! the order it solves its speeds in, and the constants that tune it. Every speed is still
+//! certified on its own; this only decides where each speed starts:
 //!
+//! * the order ([`solve_order`]): the rest speeds first, then the rotating speeds from the
+//!   highest down (results are returned in the caller's order);
 //! * the prestress start: the last two converged rotating states extrapolated as u(Ω) =
 //!   a Ω² + b Ω⁴ (the last one scaled by (Ω/Ω_prev)² when there is only one); after a rest
 //!   speed, u₀ = K⁻¹ f by the rest speed's kept factor of K;
@@ -12,9 +14,15 @@
 //! * the Sturm count: a shift predicted from the last two speeds' bands
 //!   (`SweepMemo::count_shift`), factorized beside the eigen solve
 //!   ([`fe_eigen::LanczosStart::count_shift`]).
+//!
+//! When it keeps factors (the memory estimate with them fits the limit) it also holds what
+//! does not change with the speed, built at the first speed that needs it: the centrifugal
+//! load per unit Ω² and M_Ω ([`fe_core::CentrifugalTerms`]), and the eigen pencils' validated
+//! M ([`fe_eigen::SharedMass`]).
 
 use faer::Mat;
-use fe_eigen::ShiftedFactor;
+use fe_core::CentrifugalTerms;
+use fe_eigen::{SharedMass, ShiftedFactor};
 
 /// The rotating state of one speed, kept between the speeds of a sweep.
 pub(crate) struct SpeedState {
@@ -51,6 +59,11 @@ pub(crate) struct SweepMemo<'m> {
     /// The band edges of the last two speeds, oldest first: the next speed's predicted Sturm
     /// shift ([`Self::count_shift`]).
     pub(crate) bands: Vec<SpeedBand>,
+    /// The unit centrifugal load and M_Ω, assembled at the first rotating speed of a sweep
+    /// that keeps factors.
+    pub(crate) centrifugal: Option<CentrifugalTerms>,
+    /// The eigen pencils' M, validated at the first speed of a sweep that keeps factors.
+    pub(crate) mass: Option<SharedMass>,
 }
 
 impl SweepMemo<'_> {
@@ -182,9 +195,41 @@ pub const SWEEP_PRESTRESS_TOLERANCE: f64 = 1e-7;
 /// below (benches/results/campbell-sweep.md).
 pub const SWEEP_FROZEN_MAX_RATIO: f64 = 2.0;
 
+/// The order in which a sweep solves `omegas` (indices into it): the rest speeds (Ω = 0)
+/// first, then the rotating speeds from the highest down, ties in the caller's order.
+///
+/// The rest speed's factor of K gives the highest speed its start u₀ = K⁻¹ f, so that speed
+/// factorizes only A(u₀); every later prestress then starts frozen on the eigen factor of a
+/// faster speed, whose K_Ω is stiffer than the one it stands for in the directions the
+/// stress stiffening dominates (F⁻¹A ≤ 1 there), so the frozen iteration contracts without
+/// a refactorization. Ascending, each frozen factor is softer (F⁻¹A up to (Ω/Ω_prev)²),
+/// which diverges beyond a ratio of 2: on the medium Bo 105 mesh the 8-speed Campbell sweep
+/// 0 … 53.4 rad/s refactored at its first three rotating speeds ascending and only at the
+/// first rotating one in this order (benches/results/campbell-sweep.md, session 7).
+pub fn solve_order(omegas: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..omegas.len()).collect();
+    // rest first (false < true), then descending Ω; the sort is stable
+    order.sort_by(|&a, &b| {
+        (omegas[a] > 0.0)
+            .cmp(&(omegas[b] > 0.0))
+            .then(omegas[b].total_cmp(&omegas[a]))
+    });
+    order
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rest_speeds_first_then_rotating_speeds_from_the_highest_down() {
+        assert_eq!(
+            solve_order(&[0.0, 10.0, 30.0, 20.0, 0.0, 30.0]),
+            vec![0, 4, 2, 5, 3, 1]
+        );
+        assert_eq!(solve_order(&[5.0]), vec![0]);
+        assert!(solve_order(&[]).is_empty());
+    }
 
     /// The start extrapolation is exact for a state quadratic in s = Ω² through the origin,
     /// u(s) = a s + b s² (closed form evaluated here; tolerance 1e-12 relative, rounding of a

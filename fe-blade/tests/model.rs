@@ -61,12 +61,13 @@ fn a_sweep_on_one_model_equals_separate_solves() {
         // The mesh is shared, not copied, across the speeds of a sweep.
         assert!(std::sync::Arc::ptr_eq(&s.blade, &sweep[0].blade));
     }
-    // The second rotating speed starts from the first's state: no factorization of K, and
-    // fewer factorizations than the cold start of the same speed.
-    let warm = sweep[2].prestress.expect("rotating");
+    // The sweep solves 0, 44.5, 30 (rest first, then from the highest speed down): 30 rad/s
+    // starts from 44.5's state, with no factorization of K, and fewer factorizations than
+    // the cold start of the same speed.
+    let warm = sweep[1].prestress.expect("rotating");
     let cold = BladeFeModel::build(&b, &spec())
         .expect("model")
-        .modes_at(44.5, 6)
+        .modes_at(30.0, 6)
         .expect("solve")
         .prestress
         .expect("rotating");
@@ -170,14 +171,17 @@ fn bad_input_is_a_named_error() {
 /// last two states, frozen on the previous speed's eigen factor (with Anderson mixing), and
 /// the Lanczos started from the previous speed's eigenvectors — must give each speed's
 /// single-speed solve (`modes_at` on the same model: cold prestress from K⁻¹f, random start
-/// block). Speeds 0, 15, 30, 37, 44.5 rad/s: the second rotating speed onwards borrows a
-/// K_Ω factor, the third onwards extrapolates. Tolerances: frequencies 1e-7 relative (as
+/// block). Speeds 0, 15, 30, 37, 44.5 rad/s, solved as 0, 44.5, 37, 30, 15 (rest first,
+/// then from the highest speed down): every rotating speed after 44.5 borrows the K_Ω factor
+/// of the faster speed before it, and from 30 on extrapolates. Tolerances: frequencies 1e-7 relative (as
 /// above); Sturm passed on both; the tip displacement of the prestress 1e-5 relative (both
 /// stop at a relative change of 1e-6 or below; the error of the last update is at most a few
 /// times that); the sweep keeps factors here (tiny model, no limit), so some rotating speed
 /// must have done no factorization of its own, and the warm Lanczos no more block solves than
-/// the cold one at each rotating speed. The first rotating speed starts from u₀ = K⁻¹f by the
-/// rest speed's kept factor of K and factors A(u₀) once (the cold solve factors K as well).
+/// the cold one at each rotating speed. The highest speed starts from u₀ = K⁻¹f by the
+/// rest speed's kept factor of K and factors A(u₀) once (the cold solve factors K as well);
+/// the slower ones then factorize nothing of their own in the prestress (each frozen factor
+/// is the stiffer K_Ω of a faster speed).
 /// From the second speed on the Sturm count is predicted from the previous speeds' bands and
 /// factorized beside the Lanczos; on a 2-thread pool at least one such count must be the
 /// certificate (`sturm_predicted_used`), and single solves make no prediction.
@@ -238,10 +242,13 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
             );
         }
     }
-    assert!(borrowed > 0, "no speed reused the previous eigen factor");
-    let first = sweep[1].prestress.expect("rotating");
     assert_eq!(
-        first.factorizations, 1,
+        borrowed, 3,
+        "37, 30 and 15 rad/s each reuse the faster speed's eigen factor"
+    );
+    let highest = sweep[4].prestress.expect("rotating");
+    assert_eq!(
+        highest.factorizations, 1,
         "A(u₀) only: K's factor came from the rest speed"
     );
     if rayon::current_num_threads() > 1 {

@@ -65,4 +65,4 @@ pub use element::{ElementKind, HourglassControl, HourglassForm, MassKind};
 pub use error::FeError;
 pub use material::{Isotropic, Material, Orthotropic};
 pub use prestress::{PrestressOptions, PrestressStart};
-pub use rotating::{RotatingState, SpinAxis};
+pub use rotating::{CentrifugalTerms, RotatingState, SpinAxis};

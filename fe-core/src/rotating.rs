@@ -17,6 +17,8 @@
 
 use faer::Side;
 use faer::linalg::solvers::Solve;
+use std::sync::Arc;
+
 use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, SVector, Vector3};
 
@@ -92,13 +94,30 @@ fn scalar_mass_of(asm: &Assembler<'_>, e: usize) -> Result<ScalarElementMatrix, 
     consistent_scalar_mass(e, &asm.element_coords(e), asm.element_material(e).density)
 }
 
-/// The centrifugal body load f = Ω² ∫ ρ Nᵀ P (x − p) dV on the free equations, N.
+/// The centrifugal body load f = Ω² ∫ ρ Nᵀ P (x − p) dV on the free equations, N: Ω² times
+/// the load per unit Ω² of [`unit_centrifugal_load`] (so a sweep that scales one unit load
+/// gets the same bits as this function).
 pub fn centrifugal_load(
     asm: &Assembler<'_>,
     axis: &SpinAxis,
     omega: f64,
 ) -> Result<Vec<f64>, FeError> {
     check_omega(omega)?;
+    let mut f = unit_centrifugal_load(asm, axis)?;
+    scale_by_omega_squared(&mut f, omega);
+    Ok(f)
+}
+
+fn scale_by_omega_squared(f: &mut [f64], omega: f64) {
+    let s = omega * omega;
+    for v in f {
+        *v *= s;
+    }
+}
+
+/// The centrifugal load per unit Ω², ∫ ρ Nᵀ P (x − p) dV = Σ_b m_ab P (x_b − p) (kg·m), on
+/// the free equations.
+pub fn unit_centrifugal_load(asm: &Assembler<'_>, axis: &SpinAxis) -> Result<Vec<f64>, FeError> {
     let p = axis.projector();
     let origin = Vector3::from(axis.point);
     asm.assemble_vector(|e| {
@@ -112,11 +131,45 @@ pub fn centrifugal_load(
                 fa += r[b] * m[(a, b)];
             }
             for i in 0..3 {
-                f[3 * a + i] = omega * omega * fa[i];
+                f[3 * a + i] = fa[i];
             }
         }
         Ok(f)
     })
+}
+
+/// The parts of the centrifugal problem that depend on the speed only through the factor Ω²:
+/// the load per unit Ω² and the spin-softening matrix M_Ω, about one spin axis. A speed sweep
+/// assembles them once ([`Self::assemble`]) and hands them to every speed
+/// ([`RotatingState::stress_stiffened_on`]); the state of each speed shares M_Ω.
+#[derive(Debug, Clone)]
+pub struct CentrifugalTerms {
+    /// The spin axis.
+    pub axis: SpinAxis,
+    /// ∫ ρ Nᵀ P (x − p) dV on the free equations (f = Ω² times this), kg·m.
+    pub unit_load: Vec<f64>,
+    /// M_Ω = ∫ ρ Nᵀ P N dV (without Ω²), on the assembler's pattern.
+    pub spin_softening: Arc<SparseColMat<usize, f64>>,
+}
+
+impl CentrifugalTerms {
+    /// Assembles the unit load ([`unit_centrifugal_load`]) and M_Ω
+    /// ([`assemble_spin_softening`]) about `axis`.
+    pub fn assemble(asm: &Assembler<'_>, axis: SpinAxis) -> Result<Self, FeError> {
+        Ok(Self {
+            axis,
+            unit_load: unit_centrifugal_load(asm, &axis)?,
+            spin_softening: Arc::new(assemble_spin_softening(asm, &axis)?),
+        })
+    }
+
+    /// The load f = Ω² × [`Self::unit_load`] at speed `omega` (rad/s, finite, ≥ 0).
+    pub fn load(&self, omega: f64) -> Result<Vec<f64>, FeError> {
+        check_omega(omega)?;
+        let mut f = self.unit_load.clone();
+        scale_by_omega_squared(&mut f, omega);
+        Ok(f)
+    }
 }
 
 /// The spin-softening matrix M_Ω = ∫ ρ Nᵀ (I − n nᵀ) N dV (without the factor Ω²).
@@ -243,14 +296,8 @@ pub fn combine(
     let (sym0, v0) = first.parts();
     let mut values = vec![0.0; v0.len()];
     for (c, a) in terms {
-        let (sym, v) = a.parts();
-        if sym.col_ptr() != sym0.col_ptr() || sym.row_idx() != sym0.row_idx() {
-            return Err(FeError::InvalidMesh {
-                field: "sparsity pattern",
-                found: "matrices with different patterns".into(),
-                expected: "matrices assembled by the same Assembler".into(),
-            });
-        }
+        check_same_pattern(first, a)?;
+        let v = a.val();
         for (x, y) in values.iter_mut().zip(v) {
             *x += c * y;
         }
@@ -263,6 +310,22 @@ pub fn combine(
         })?,
         values,
     ))
+}
+
+/// Matrices that are added value by value must share one pattern (the assembler's).
+fn check_same_pattern(
+    a: &SparseColMat<usize, f64>,
+    b: &SparseColMat<usize, f64>,
+) -> Result<(), FeError> {
+    let (sa, sb) = (a.symbolic(), b.symbolic());
+    if sa.col_ptr() != sb.col_ptr() || sa.row_idx() != sb.row_idx() {
+        return Err(FeError::InvalidMesh {
+            field: "sparsity pattern",
+            found: "matrices with different patterns".into(),
+            expected: "matrices assembled by the same Assembler".into(),
+        });
+    }
+    Ok(())
 }
 
 /// Solves A x = b for a symmetric positive-definite sparse A (faer sparse Cholesky with its
@@ -319,8 +382,9 @@ pub struct RotatingState {
     pub root_reaction: [f64; 3],
     /// Stress stiffness K_σ(σ₀).
     pub stress_stiffness: SparseColMat<usize, f64>,
-    /// Spin-softening matrix M_Ω (without Ω²).
-    pub spin_softening: SparseColMat<usize, f64>,
+    /// Spin-softening matrix M_Ω (without Ω²), shared with the [`CentrifugalTerms`] it came
+    /// from.
+    pub spin_softening: Arc<SparseColMat<usize, f64>>,
     /// Modified Newton updates of the stress-stiffened prestress (0 for the linear prestress
     /// of [`RotatingState::new`] and at Ω = 0).
     pub prestress_iterations: usize,
@@ -342,8 +406,9 @@ impl RotatingState {
         omega: f64,
     ) -> Result<Self, FeError> {
         check_omega(omega)?;
-        let f = centrifugal_load(asm, &axis, omega)?;
-        let m_omega = assemble_spin_softening(asm, &axis)?;
+        let terms = CentrifugalTerms::assemble(asm, axis)?;
+        let f = terms.load(omega)?;
+        let m_omega = terms.spin_softening;
         let k_static = combine(&[(1.0, stiffness), (-omega * omega, &m_omega)])?;
         let u = solve_spd(&k_static, &f, "K - Omega^2 M_Omega (static prestress)")?;
         Self::finish(asm, axis, omega, u, m_omega, false)
@@ -407,12 +472,30 @@ impl RotatingState {
     ) -> Result<Self, FeError> {
         check_omega(omega)?;
         options.validate()?;
-        let f = centrifugal_load(asm, &axis, omega)?;
-        let m_omega = assemble_spin_softening(asm, &axis)?;
+        let terms = CentrifugalTerms::assemble(asm, axis)?;
+        Self::stress_stiffened_on(asm, stiffness, &terms, omega, options, start)
+    }
+
+    /// [`Self::stress_stiffened_from`] on centrifugal terms assembled beforehand (a speed
+    /// sweep assembles the unit load and M_Ω once, [`CentrifugalTerms::assemble`]); the
+    /// state shares `terms`' M_Ω. The result is bit for bit the one of
+    /// [`Self::stress_stiffened_from`] about `terms.axis`.
+    pub fn stress_stiffened_on(
+        asm: &Assembler<'_>,
+        stiffness: &SparseColMat<usize, f64>,
+        terms: &CentrifugalTerms,
+        omega: f64,
+        options: &PrestressOptions,
+        start: &PrestressStart<'_>,
+    ) -> Result<Self, FeError> {
+        check_omega(omega)?;
+        options.validate()?;
+        let f = terms.load(omega)?;
+        let m_omega = Arc::clone(&terms.spin_softening);
         let solution = crate::prestress::solve_stress_stiffened(
             asm, stiffness, &m_omega, omega, &f, options, start,
         )?;
-        let mut state = Self::finish(asm, axis, omega, solution.displacement, m_omega, true)?;
+        let mut state = Self::finish(asm, terms.axis, omega, solution.displacement, m_omega, true)?;
         state.prestress_iterations = solution.iterations;
         state.prestress_factorizations = solution.factorizations;
         state.prestress_relative_change = solution.relative_change;
@@ -424,7 +507,7 @@ impl RotatingState {
         axis: SpinAxis,
         omega: f64,
         u: Vec<f64>,
-        m_omega: SparseColMat<usize, f64>,
+        m_omega: Arc<SparseColMat<usize, f64>>,
         stress_stiffened: bool,
     ) -> Result<Self, FeError> {
         let nodal = asm.dofs().expand(&u)?;
@@ -462,6 +545,31 @@ impl RotatingState {
             (1.0, &self.stress_stiffness),
             (-self.omega * self.omega, &self.spin_softening),
         ])
+    }
+
+    /// K_Ω = K + K_σ − Ω² M_Ω (as [`Self::rotating_stiffness`], bit for bit) built in the
+    /// storage of this state's K_σ, which the state gives up: no new matrix, so K_σ and K_Ω
+    /// never coexist (at the paper's mesh each is about 1 GB). The rest of the state is
+    /// dropped; read what is needed of it first.
+    pub fn into_rotating_stiffness(
+        self,
+        stiffness: &SparseColMat<usize, f64>,
+    ) -> Result<SparseColMat<usize, f64>, FeError> {
+        let mut k_omega = self.stress_stiffness;
+        for other in [stiffness, &*self.spin_softening] {
+            check_same_pattern(&k_omega, other)?;
+        }
+        let c = -self.omega * self.omega;
+        for ((v, k), m) in k_omega
+            .val_mut()
+            .iter_mut()
+            .zip(stiffness.val())
+            .zip(self.spin_softening.val())
+        {
+            // The order of `combine`: ((0 + K) + K_σ) + (−Ω²) M_Ω.
+            *v = (*k + *v) + c * m;
+        }
+        Ok(k_omega)
     }
 
     /// The root axial force along the unit span direction `span` (for the blade, +X): the

@@ -262,3 +262,44 @@ fn spinning_uniform_beam_against_reference() {
         }
     }
 }
+
+/// The speed-independent centrifugal terms assembled once (`CentrifugalTerms`, what a speed
+/// sweep reuses) give every speed bit for bit the state of the per-speed assembly
+/// (`stress_stiffened_from`), share their M_Ω with it, and scale their unit load exactly as
+/// `centrifugal_load`; `into_rotating_stiffness` (K_Ω in K_σ's storage) equals
+/// `rotating_stiffness` bit for bit. Reference: the same functions' per-speed results, so
+/// the tolerance is 0.
+#[test]
+fn centrifugal_terms_assembled_once_give_each_speed_the_same_state() {
+    let mesh = beam::cantilever(0.3, L, A, A, [12, 2, 2]);
+    let dofs = DofMap::from_mesh(&mesh, &["x_min"]).unwrap();
+    let asm = Assembler::new(&mesh, &[iso()], ElementKind::C3D8I, dofs).unwrap();
+    let k = asm.assemble_stiffness().unwrap();
+    let axis = SpinAxis::default();
+    let terms = rotating::CentrifugalTerms::assemble(&asm, axis).unwrap();
+    let options = fe_core::PrestressOptions::default();
+    let start = fe_core::PrestressStart::default();
+    for lambda in [4.0, 12.0] {
+        let omega = lambda / time_scale();
+        assert_eq!(
+            terms.load(omega).unwrap(),
+            rotating::centrifugal_load(&asm, &axis, omega).unwrap()
+        );
+        let on =
+            RotatingState::stress_stiffened_on(&asm, &k, &terms, omega, &options, &start).unwrap();
+        let from =
+            RotatingState::stress_stiffened_from(&asm, &k, axis, omega, &options, &start).unwrap();
+        assert_eq!(on.displacement, from.displacement);
+        assert_eq!(on.root_reaction, from.root_reaction);
+        assert!(std::sync::Arc::ptr_eq(
+            &on.spin_softening,
+            &terms.spin_softening
+        ));
+        assert_eq!(on.spin_softening.val(), from.spin_softening.val());
+        let combined = on.rotating_stiffness(&k).unwrap();
+        let in_place = on.into_rotating_stiffness(&k).unwrap();
+        assert_eq!(in_place.val(), combined.val());
+        assert_eq!(in_place.symbolic().row_idx(), combined.symbolic().row_idx());
+    }
+    assert!(terms.load(-1.0).is_err());
+}

@@ -67,6 +67,6 @@ pub use lanczos::{
     solve_pencil_from,
 };
 pub use ordering::Ordering;
-pub use pencil::{CscPattern, SymmetricCsc, SymmetricPencil};
+pub use pencil::{CscPattern, SharedMass, SymmetricCsc, SymmetricPencil};
 pub use slepc::{SlepcError, SlepcOptions, SlepcSolution, solve_slepc};
 pub use sturm::SturmCheck;

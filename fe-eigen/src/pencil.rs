@@ -389,9 +389,25 @@ impl SymmetricCsc {
 #[derive(Debug, Clone)]
 pub struct SymmetricPencil {
     k: SymmetricCsc,
-    m: SymmetricCsc,
+    m: Arc<SymmetricCsc>,
     k_norm: f64,
     m_norm: f64,
+}
+
+/// A pencil's validated mass-like matrix M with its norm ‖M‖_∞, to be shared by further
+/// pencils of the same M without copying or checking it again
+/// ([`SymmetricPencil::with_shared_mass`]): a speed sweep's pencils (K_Ω, M), one per speed.
+#[derive(Debug, Clone)]
+pub struct SharedMass {
+    m: Arc<SymmetricCsc>,
+    norm: f64,
+}
+
+impl SharedMass {
+    /// The matrix.
+    pub fn matrix(&self) -> &SymmetricCsc {
+        &self.m
+    }
 }
 
 impl SymmetricPencil {
@@ -414,7 +430,7 @@ impl SymmetricPencil {
         if *m.pattern == *k.pattern {
             m.pattern = Arc::clone(&k.pattern);
         }
-        Ok(Self::from_parts(k, m))
+        Ok(Self::from_parts(k, Arc::new(m)))
     }
 
     /// The pencil from owned matrices, without copying them when they are canonical (see
@@ -443,10 +459,45 @@ impl SymmetricPencil {
         }
         let k = SymmetricCsc::from_owned("K", k, n, None)?;
         let m = SymmetricCsc::from_owned("M", m, n, Some(k.pattern()))?;
-        Ok(Self::from_parts(k, m))
+        Ok(Self::from_parts(k, Arc::new(m)))
     }
 
-    fn from_parts(k: SymmetricCsc, m: SymmetricCsc) -> Self {
+    /// The pencil (K, M) with an M validated before ([`Self::shared_mass`] of another pencil):
+    /// K is taken without a copy and checked as in [`Self::from_matrices`], and stores its
+    /// pattern once with M's when they are equal; M is neither copied nor checked again.
+    pub fn with_shared_mass(
+        k: SparseColMat<usize, f64>,
+        mass: &SharedMass,
+    ) -> Result<Self, EigenError> {
+        let n = mass.m.n();
+        for (field, found) in [("K.nrows()", k.nrows()), ("K.ncols()", k.ncols())] {
+            if found != n {
+                return Err(EigenError::DimensionMismatch {
+                    field,
+                    expected: n,
+                    found,
+                });
+            }
+        }
+        let k = SymmetricCsc::from_owned("K", k, n, Some(mass.m.pattern()))?;
+        let k_norm = k.norm_inf();
+        Ok(Self {
+            k,
+            m: Arc::clone(&mass.m),
+            k_norm,
+            m_norm: mass.norm,
+        })
+    }
+
+    /// This pencil's M, to share with further pencils ([`Self::with_shared_mass`]).
+    pub fn shared_mass(&self) -> SharedMass {
+        SharedMass {
+            m: Arc::clone(&self.m),
+            norm: self.m_norm,
+        }
+    }
+
+    fn from_parts(k: SymmetricCsc, m: Arc<SymmetricCsc>) -> Self {
         let k_norm = k.norm_inf();
         let m_norm = m.norm_inf();
         Self {
@@ -495,6 +546,66 @@ mod tests {
             .collect();
         let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &t).expect("triplets");
         SymmetricCsc::from_faer("K", a.as_ref(), n)
+    }
+
+    fn faer_matrix(n: usize, entries: &[(usize, usize, f64)]) -> SparseColMat<usize, f64> {
+        let t: Vec<Triplet<usize, usize, f64>> = entries
+            .iter()
+            .map(|&(i, j, v)| Triplet::new(i, j, v))
+            .collect();
+        SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &t).expect("triplets")
+    }
+
+    // A pencil on a shared M (what a speed sweep builds at every speed) equals the one built
+    // from both matrices: same K, same M (the very allocation), same norms, K's pattern
+    // stored once with M's; K is still checked, and a K of the wrong size is a named error.
+    #[test]
+    fn a_pencil_on_a_shared_mass_equals_one_built_from_both_matrices() {
+        let k = [
+            (0, 0, 4.0),
+            (1, 0, -1.0),
+            (0, 1, -1.0),
+            (1, 1, 3.0),
+            (2, 2, 2.0),
+        ];
+        let m = [
+            (0, 0, 2.0),
+            (1, 0, 0.5),
+            (0, 1, 0.5),
+            (1, 1, 1.0),
+            (2, 2, 1.5),
+        ];
+        let first = SymmetricPencil::from_matrices(faer_matrix(3, &k), faer_matrix(3, &m)).unwrap();
+        let shared = first.shared_mass();
+        let k2: Vec<_> = k.iter().map(|&(i, j, v)| (i, j, 2.0 * v)).collect();
+        let second = SymmetricPencil::with_shared_mass(faer_matrix(3, &k2), &shared).unwrap();
+        let reference =
+            SymmetricPencil::from_matrices(faer_matrix(3, &k2), faer_matrix(3, &m)).unwrap();
+        assert_eq!(second.k(), reference.k());
+        assert_eq!(second.m(), reference.m());
+        assert_eq!(second.k_norm(), reference.k_norm());
+        assert_eq!(second.m_norm(), reference.m_norm());
+        assert!(std::ptr::eq(second.m(), first.m()));
+        assert!(Arc::ptr_eq(second.k().pattern(), second.m().pattern()));
+        let skew = [
+            (0, 0, 4.0),
+            (1, 0, -1.0),
+            (0, 1, 1.0),
+            (1, 1, 3.0),
+            (2, 2, 2.0),
+        ];
+        assert!(matches!(
+            SymmetricPencil::with_shared_mass(faer_matrix(3, &skew), &shared),
+            Err(EigenError::NotSymmetric { matrix: "K", .. })
+        ));
+        assert!(matches!(
+            SymmetricPencil::with_shared_mass(faer_matrix(2, &[(0, 0, 1.0)]), &shared),
+            Err(EigenError::DimensionMismatch {
+                field: "K.nrows()",
+                expected: 3,
+                found: 2
+            })
+        ));
     }
 
     // The one-pass symmetry check against hand-made cases: every kind of defect is found and
