@@ -15,6 +15,8 @@
 //! - [`beam_reading`]: the one classifier of FE modes ([`beam_reading::classify`]).
 //! - [`solution`]: [`FeSolution`] and its reports.
 //! - [`sparse`]: the matrices as `nalgebra_sparse::CscMatrix` and `sprs::CsMat`.
+//! - [`sweep`]: what a speed sweep carries between speeds and the order it solves them in.
+//! - [`twin`]: the span-coarsened twin whose prestress starts a cold one on a large mesh.
 //! - [`memory`]: the memory estimate of a solve ([`memory::MemoryEstimate`]) and its limit.
 //! - [`convergence`]: the mesh ladder with Richardson extrapolation (paper Fig. 8).
 //!
@@ -60,6 +62,7 @@ pub mod solution;
 pub mod sparse;
 pub mod spec;
 pub mod sweep;
+pub mod twin;
 
 pub use blade::{BeamReference, BladeDescription};
 pub use error::BladeFeError;

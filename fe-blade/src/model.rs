@@ -57,11 +57,12 @@ use crate::progress::Progress;
 use crate::solution::{
     BackendReport, FeSolution, MemoryReport, PrestressReport, SolverReport, Timings,
 };
-use crate::spec::FeSpec;
+use crate::spec::{FeSpec, MeshChoice};
 pub use crate::sweep::{
     SWEEP_ANDERSON_DEPTH, SWEEP_FROZEN_MAX_RATIO, SWEEP_PRESTRESS_TOLERANCE, SWEEP_REFACTOR_RATIO,
 };
 use crate::sweep::{SpeedBand, SpeedState, SweepMemo, solve_order};
+use crate::twin::{interpolate_along_span, twin_divisions};
 
 /// The FE model of one blade: mesh, materials, DOFs, K, M and the symbolic analysis, built
 /// once.
@@ -106,6 +107,20 @@ impl BladeFeModel {
         spec.validate()?;
         crate::memory::reset_peak_memory();
         let baseline_resident_bytes = crate::memory::resident_bytes();
+        let mut model = Self::build_unmeasured(blade, spec, progress)?;
+        model.baseline_resident_bytes = baseline_resident_bytes;
+        Ok(model)
+    }
+
+    /// [`Self::build_with`] without resetting the peak resident size or recording a baseline
+    /// (for a model built inside another's solve: the span-coarsened twin).
+    fn build_unmeasured(
+        blade: &BladeDescription,
+        spec: &FeSpec,
+        progress: &dyn Progress,
+    ) -> Result<Self> {
+        blade.validate()?;
+        spec.validate()?;
         let mesh_spec = blade.mesh_spec(spec.mesh)?;
         MemoryEstimate::from_divisions(&mesh_spec.divisions).check(
             spec.memory_limit_bytes(),
@@ -148,7 +163,7 @@ impl BladeFeModel {
             mesh_seconds,
             assembly_seconds,
             analysis_seconds,
-            baseline_resident_bytes,
+            baseline_resident_bytes: None,
         })
     }
 
@@ -258,11 +273,22 @@ impl BladeFeModel {
     /// The centrifugal prestress at Ω (rad/s, > 0) about the rotor axis (+Z through the
     /// origin, DESIGN.md §3): stress-stiffened static state, K_σ, M_Ω and the root reaction
     /// (fe-core's [`RotatingState::stress_stiffened_from`] with this model's symbolic analysis).
+    ///
+    /// On a large model the iteration starts from the prestress of its span-coarsened twin
+    /// ([`crate::twin`]), which saves the factorization of K; the state is the same to the
+    /// iteration's tolerance.
     pub fn prestress(&self, omega: f64) -> Result<RotatingState> {
-        self.prestress_from(omega, &SweepMemo::default())
+        Ok(self.prestress_from(omega, &SweepMemo::default(), &())?.0)
     }
 
-    fn prestress_from(&self, omega: f64, memo: &SweepMemo<'_>) -> Result<RotatingState> {
+    /// The prestress at Ω started from `memo` (a sweep's earlier speeds) or, cold, from the
+    /// twin when the model has one; with the twin's span divisions and seconds when it did.
+    fn prestress_from(
+        &self,
+        omega: f64,
+        memo: &SweepMemo<'_>,
+        progress: &dyn Progress,
+    ) -> Result<(RotatingState, Option<TwinStart>)> {
         check_omega(omega)?;
         let assembled;
         let terms = match &memo.centrifugal {
@@ -279,13 +305,22 @@ impl BladeFeModel {
             // u₀ = K⁻¹ f, the cold start, without factorizing K again
             start_u = Some(k.solve(&terms.load(omega)?)?);
         }
+        let mut twin = None;
+        if start_u.is_none() && memo.frozen_factor(omega).is_none() {
+            // Cold: the twin's state instead of K⁻¹ f (a twin that fails, say indefinite at
+            // this Ω, reports what the model itself would hit).
+            if let Some((u, record)) = self.twin_start(omega, progress)? {
+                start_u = Some(u);
+                twin = Some(record);
+            }
+        }
         let defaults = PrestressOptions::default();
         let start = PrestressStart {
             symbolic: Some(&self.symbolic),
             displacement: start_u.as_deref(),
             factor: memo.frozen_factor(omega),
         };
-        Ok(RotatingState::stress_stiffened_on(
+        let state = RotatingState::stress_stiffened_on(
             &self.assembler,
             &self.stiffness,
             terms,
@@ -310,7 +345,43 @@ impl BladeFeModel {
                 ..defaults
             },
             &start,
-        )?)
+        )?;
+        Ok((state, twin))
+    }
+
+    /// The prestress start of a cold solve from the span-coarsened twin ([`crate::twin`]):
+    /// the twin built (its memory is a small fraction of this model's), its prestress at Ω
+    /// (cold itself: a twin has no twin), interpolated along the span onto this model's
+    /// equations. `None` when the model is too small to have a twin.
+    fn twin_start(
+        &self,
+        omega: f64,
+        progress: &dyn Progress,
+    ) -> Result<Option<(Vec<f64>, TwinStart)>> {
+        let Some(divisions) = twin_divisions(&self.mesh_spec.divisions) else {
+            return Ok(None);
+        };
+        progress.stage(&format!(
+            "prestress start on the span-coarsened twin ({} span divisions), Omega = {omega:.2} rad/s",
+            divisions.span
+        ));
+        let t = Instant::now();
+        let spec = FeSpec {
+            mesh: MeshChoice::Divisions(divisions),
+            ..self.spec
+        };
+        let twin = Self::build_unmeasured(&self.blade, &spec, &())?;
+        let state = twin.prestress(omega)?;
+        let nodal = interpolate_along_span(&self.mesh, &twin.mesh, &state.nodal_displacement)?;
+        let flat: Vec<f64> = nodal.iter().flatten().copied().collect();
+        let u = self.assembler.dofs().restrict(&flat)?;
+        Ok(Some((
+            u,
+            TwinStart {
+                span_divisions: divisions.span,
+                seconds: t.elapsed().as_secs_f64(),
+            },
+        )))
     }
 
     /// The real-mode rotating stiffness K_Ω = K + K_σ − Ω² M_Ω of a prestress state.
@@ -586,7 +657,7 @@ impl BladeFeModel {
                 SpinAxis::default(),
             )?);
         }
-        let mut state = self.prestress_from(omega, memo)?;
+        let (mut state, twin) = self.prestress_from(omega, memo, progress)?;
         memo.factor = None;
         let tip = state.mean_displacement(&self.mesh.mesh.node_sets["tip"])?;
         let force = state.root_axial_force([1.0, 0.0, 0.0])?;
@@ -599,6 +670,8 @@ impl BladeFeModel {
             factorizations: state.prestress_factorizations,
             relative_change: state.prestress_relative_change,
             warm_start,
+            twin_span_divisions: twin.map(|t| t.span_divisions),
+            twin_seconds: twin.map_or(0.0, |t| t.seconds),
         };
         if memo.sweep {
             memo.push(SpeedState {
@@ -729,6 +802,14 @@ struct EigenInput<'a> {
     timings: Timings,
     /// Start directions of the Lanczos (the previous speed's eigenvectors).
     start: Option<&'a Mat<f64>>,
+}
+
+/// What the twin start of a prestress cost: the twin's span divisions and the seconds of its
+/// build, prestress and interpolation.
+#[derive(Debug, Clone, Copy)]
+struct TwinStart {
+    span_divisions: usize,
+    seconds: f64,
 }
 
 /// The M of one speed's eigen pencil: a copy of the model's, or (in a sweep, after the first

@@ -52,6 +52,13 @@ pub struct PrestressReport {
     /// Whether the iteration started from the previous speed's state (scaled by
     /// (Ω/Ω_prev)²) rather than from K⁻¹ f.
     pub warm_start: bool,
+    /// The span divisions of the span-coarsened twin whose interpolated prestress started a
+    /// cold iteration (`crate::twin`; then [`Self::factorizations`] counts no factorization
+    /// of K), `None` when it started otherwise.
+    pub twin_span_divisions: Option<usize>,
+    /// Seconds of the twin start (twin build, its prestress, the interpolation; part of the
+    /// prestress time), 0 without one.
+    pub twin_seconds: f64,
 }
 
 /// The Sturm-sequence check and solver figures.
