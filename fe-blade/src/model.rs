@@ -103,8 +103,6 @@ impl BladeFeModel {
         spec: &FeSpec,
         progress: &dyn Progress,
     ) -> Result<Self> {
-        blade.validate()?;
-        spec.validate()?;
         crate::memory::reset_peak_memory();
         let baseline_resident_bytes = crate::memory::resident_bytes();
         let mut model = Self::build_unmeasured(blade, spec, progress)?;
@@ -351,8 +349,9 @@ impl BladeFeModel {
 
     /// The prestress start of a cold solve from the span-coarsened twin ([`crate::twin`]):
     /// the twin built (its memory is a small fraction of this model's), its prestress at Ω
-    /// (cold itself: a twin has no twin), interpolated along the span onto this model's
-    /// equations. `None` when the model is too small to have a twin.
+    /// (cold itself, so from its own twin only when its span is long enough to have one:
+    /// 50 divisions under the paper mesh's 399 have none), interpolated along the span onto
+    /// this model's equations. `None` when the model is too small to have a twin.
     fn twin_start(
         &self,
         omega: f64,

@@ -8,20 +8,10 @@
 //! ∫ m Ω² r dr of the section's mass per length. The tiny mesh (contour 40, core 3, span 16)
 //! keeps the test fast; the figures it checks do not depend on mesh size.
 
-use fe_blade::{BeamReference, BladeDescription, BladeFeError, BladeFeModel, FeSpec, MeshChoice};
+mod common;
 
-fn blade() -> BladeDescription {
-    let section = section::SectionSpec::default();
-    let props = section::analyze(&section).expect("section").exact;
-    BladeDescription {
-        section,
-        length_m: 4.61,
-        root_offset_m: 0.30,
-        pretwist_deg: 0.0,
-        reference: BeamReference::from(&props),
-        damping: control::DampingByKind::default(),
-    }
-}
+use common::blade;
+use fe_blade::{BladeFeError, BladeFeModel, FeSpec, MeshChoice};
 
 fn spec() -> FeSpec {
     FeSpec {

@@ -7,22 +7,12 @@
 //! (192 = 6 × 32, `TWIN_MIN_RATIO` × `TWIN_MIN_SPAN`), 89k DOFs; its section is coarse so that
 //! the test stays fast.
 
-use fe_blade::twin::{interpolate_along_span, twin_divisions};
-use fe_blade::{BeamReference, BladeDescription, BladeFeModel, FeSpec, MeshChoice};
-use fe_core::rotating::{PrestressOptions, PrestressStart, RotatingState, SpinAxis};
+mod common;
 
-fn blade() -> BladeDescription {
-    let section = section::SectionSpec::default();
-    let props = section::analyze(&section).expect("section").exact;
-    BladeDescription {
-        section,
-        length_m: 4.61,
-        root_offset_m: 0.30,
-        pretwist_deg: 0.0,
-        reference: BeamReference::from(&props),
-        damping: control::DampingByKind::default(),
-    }
-}
+use common::blade;
+use fe_blade::twin::{interpolate_along_span, twin_divisions};
+use fe_blade::{BladeFeModel, FeSpec, MeshChoice};
+use fe_core::rotating::{PrestressOptions, PrestressStart, RotatingState, SpinAxis};
 
 fn spec(divisions: &str) -> FeSpec {
     FeSpec {

@@ -1,0 +1,18 @@
+//! What the fe-blade tests share: the Bo 105 blade of the paper.
+
+use fe_blade::{BeamReference, BladeDescription};
+
+/// The Bo 105 blade: the default section (NACA 23012, [±45]s glass-epoxy shell, Rohacell and
+/// honeycomb core), l = 4.61 m, e₁ = 0.30 m, untwisted.
+pub fn blade() -> BladeDescription {
+    let section = section::SectionSpec::default();
+    let props = section::analyze(&section).expect("section").exact;
+    BladeDescription {
+        section,
+        length_m: 4.61,
+        root_offset_m: 0.30,
+        pretwist_deg: 0.0,
+        reference: BeamReference::from(&props),
+        damping: control::DampingByKind::default(),
+    }
+}
