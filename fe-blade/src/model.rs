@@ -57,12 +57,12 @@ use crate::progress::Progress;
 use crate::solution::{
     BackendReport, FeSolution, MemoryReport, PrestressReport, SolverReport, Timings,
 };
-use crate::spec::{FeSpec, MeshChoice};
+use crate::spec::FeSpec;
 pub use crate::sweep::{
     SWEEP_ANDERSON_DEPTH, SWEEP_FROZEN_MAX_RATIO, SWEEP_PRESTRESS_TOLERANCE, SWEEP_REFACTOR_RATIO,
 };
 use crate::sweep::{SpeedBand, SpeedState, SweepMemo, solve_order};
-use crate::twin::{interpolate_along_span, twin_divisions};
+use crate::twin::{TwinStart, twin_start};
 
 /// The FE model of one blade: mesh, materials, DOFs, K, M and the symbolic analysis, built
 /// once.
@@ -112,7 +112,7 @@ impl BladeFeModel {
 
     /// [`Self::build_with`] without resetting the peak resident size or recording a baseline
     /// (for a model built inside another's solve: the span-coarsened twin).
-    fn build_unmeasured(
+    pub(crate) fn build_unmeasured(
         blade: &BladeDescription,
         spec: &FeSpec,
         progress: &dyn Progress,
@@ -307,7 +307,7 @@ impl BladeFeModel {
         if start_u.is_none() && memo.frozen_factor(omega).is_none() {
             // Cold: the twin's state instead of K⁻¹ f (a twin that fails, say indefinite at
             // this Ω, reports what the model itself would hit).
-            if let Some((u, record)) = self.twin_start(omega, progress)? {
+            if let Some((u, record)) = twin_start(self, omega, progress)? {
                 start_u = Some(u);
                 twin = Some(record);
             }
@@ -345,42 +345,6 @@ impl BladeFeModel {
             &start,
         )?;
         Ok((state, twin))
-    }
-
-    /// The prestress start of a cold solve from the span-coarsened twin ([`crate::twin`]):
-    /// the twin built (its memory is a small fraction of this model's), its prestress at Ω
-    /// (cold itself, so from its own twin only when its span is long enough to have one:
-    /// 50 divisions under the paper mesh's 399 have none), interpolated along the span onto
-    /// this model's equations. `None` when the model is too small to have a twin.
-    fn twin_start(
-        &self,
-        omega: f64,
-        progress: &dyn Progress,
-    ) -> Result<Option<(Vec<f64>, TwinStart)>> {
-        let Some(divisions) = twin_divisions(&self.mesh_spec.divisions) else {
-            return Ok(None);
-        };
-        progress.stage(&format!(
-            "prestress start on the span-coarsened twin ({} span divisions), Omega = {omega:.2} rad/s",
-            divisions.span
-        ));
-        let t = Instant::now();
-        let spec = FeSpec {
-            mesh: MeshChoice::Divisions(divisions),
-            ..self.spec
-        };
-        let twin = Self::build_unmeasured(&self.blade, &spec, &())?;
-        let state = twin.prestress(omega)?;
-        let nodal = interpolate_along_span(&self.mesh, &twin.mesh, &state.nodal_displacement)?;
-        let flat: Vec<f64> = nodal.iter().flatten().copied().collect();
-        let u = self.assembler.dofs().restrict(&flat)?;
-        Ok(Some((
-            u,
-            TwinStart {
-                span_divisions: divisions.span,
-                seconds: t.elapsed().as_secs_f64(),
-            },
-        )))
     }
 
     /// The real-mode rotating stiffness K_Ω = K + K_σ − Ω² M_Ω of a prestress state.
@@ -801,14 +765,6 @@ struct EigenInput<'a> {
     timings: Timings,
     /// Start directions of the Lanczos (the previous speed's eigenvectors).
     start: Option<&'a Mat<f64>>,
-}
-
-/// What the twin start of a prestress cost: the twin's span divisions and the seconds of its
-/// build, prestress and interpolation.
-#[derive(Debug, Clone, Copy)]
-struct TwinStart {
-    span_divisions: usize,
-    seconds: f64,
 }
 
 /// The M of one speed's eigen pencil: a copy of the model's, or (in a sweep, after the first

@@ -19,9 +19,14 @@
 //! [`TWIN_MIN_SPAN`]; one of span 32 did not, but cost as much as it saved there, hence
 //! [`TWIN_MIN_RATIO`] (the medium mesh has no twin).
 
+use std::time::Instant;
+
 use fe_mesh::{BladeMesh, MeshDivisions};
 
 use crate::error::{BladeFeError, Result};
+use crate::model::BladeFeModel;
+use crate::progress::Progress;
+use crate::spec::{FeSpec, MeshChoice};
 
 /// The twin has about 1/`TWIN_SPAN_RATIO` of the model's span divisions (and of its DOFs).
 pub const TWIN_SPAN_RATIO: usize = 8;
@@ -96,6 +101,50 @@ pub fn interpolate_along_span(
         );
     }
     Ok(out)
+}
+
+/// What the twin start of a prestress cost: the twin's span divisions and the seconds of its
+/// build, prestress and interpolation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TwinStart {
+    pub(crate) span_divisions: usize,
+    pub(crate) seconds: f64,
+}
+
+/// The prestress start of a cold solve on `model` from its twin: the twin built (its memory
+/// is a small fraction of the model's), its prestress at Ω (cold itself, so from its own twin
+/// only when its span is long enough to have one: 50 divisions under the paper mesh's 399
+/// have none), interpolated along the span onto the model's equations. `None` when the model
+/// is too small to have a twin.
+pub(crate) fn twin_start(
+    model: &BladeFeModel,
+    omega: f64,
+    progress: &dyn Progress,
+) -> Result<Option<(Vec<f64>, TwinStart)>> {
+    let Some(divisions) = twin_divisions(&model.mesh_spec().divisions) else {
+        return Ok(None);
+    };
+    progress.stage(&format!(
+        "prestress start on the span-coarsened twin ({} span divisions), Omega = {omega:.2} rad/s",
+        divisions.span
+    ));
+    let t = Instant::now();
+    let spec = FeSpec {
+        mesh: MeshChoice::Divisions(divisions),
+        ..*model.spec()
+    };
+    let twin = BladeFeModel::build_unmeasured(model.blade(), &spec, &())?;
+    let state = twin.prestress(omega)?;
+    let nodal = interpolate_along_span(model.mesh(), twin.mesh(), &state.nodal_displacement)?;
+    let flat: Vec<f64> = nodal.iter().flatten().copied().collect();
+    let u = model.dofs().restrict(&flat)?;
+    Ok(Some((
+        u,
+        TwinStart {
+            span_divisions: divisions.span,
+            seconds: t.elapsed().as_secs_f64(),
+        },
+    )))
 }
 
 #[cfg(test)]

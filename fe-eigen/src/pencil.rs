@@ -583,6 +583,7 @@ mod tests {
             SymmetricPencil::from_matrices(faer_matrix(3, &k2), faer_matrix(3, &m)).unwrap();
         assert_eq!(second.k(), reference.k());
         assert_eq!(second.m(), reference.m());
+        assert!(std::ptr::eq(shared.matrix(), first.m()));
         assert_eq!(second.k_norm(), reference.k_norm());
         assert_eq!(second.m_norm(), reference.m_norm());
         assert!(std::ptr::eq(second.m(), first.m()));
