@@ -71,4 +71,4 @@ pub use model::BladeFeModel;
 pub use progress::Progress;
 pub use slepc_backend::EigenBackend;
 pub use solution::{BackendReport, FeSolution, PrestressReport, SolverReport, Timings};
-pub use spec::{ElementChoice, FeSpec, HourglassChoice, MeshChoice};
+pub use spec::{EigenSolverChoice, ElementChoice, FeSpec, HourglassChoice, MeshChoice};

@@ -75,7 +75,8 @@ pub struct MemoryEstimate {
     pub factor_bytes: u64,
     /// Transients of one factorization (the values of K − σM, faer's workspace).
     pub factorization_workspace_bytes: u64,
-    /// The Lanczos basis V and Z = MV.
+    /// The eigen solver's basis: V and Z = MV (and W = KV for the preconditioned Davidson,
+    /// [`Self::with_preconditioned_eigen`]).
     pub lanczos_bytes: u64,
     /// Rotating only: what the prestress phase adds over the model (M_Ω and the stiffened
     /// pencil); 0 at rest.
@@ -247,6 +248,38 @@ impl MemoryEstimate {
             .saturating_add(self.factorization_workspace_bytes as u128);
         self.kept_factor_bytes = sat(kept);
         self.total_bytes = sat((self.total_bytes as u128).saturating_add(kept));
+        self
+    }
+
+    /// The estimate of a cold rotating single solve, whose eigen solve is the Davidson
+    /// preconditioned by the prestress's frozen factor (`fe_eigen::solve_preconditioned`)
+    /// instead of a Lanczos on the LDLᵀ of K_Ω: its basis keeps W = KV beside V and Z (one
+    /// more n × Krylov dimension block, added to [`Self::lanczos_bytes`] and to every phase
+    /// after the prestress), and the frozen factor L stays while M_Ω, K_σ and K_Ω are formed
+    /// (that phase plus L). The eigen phase itself holds L as before (the prestress's
+    /// instead of its own), and the Sturm count factorizes after L is freed.
+    pub fn with_preconditioned_eigen(mut self, n_modes: usize, block_size: usize) -> Self {
+        let options = fe_eigen::LanczosOptions {
+            n_wanted: n_modes,
+            block_size,
+            ..Default::default()
+        };
+        let (_, ncv) = fe_eigen::basis_size(self.dofs as usize, &options);
+        let w = (self.dofs as u128)
+            .saturating_mul(ncv as u128)
+            .saturating_mul(WORD);
+        let matrix = (self.matrix_entries as u128)
+            .saturating_mul(2 * WORD)
+            .saturating_add((self.dofs as u128).saturating_mul(WORD));
+        let model = (self.mesh_bytes as u128)
+            .saturating_add(self.matrices_bytes as u128)
+            .saturating_add(self.analysis_bytes as u128);
+        let forming = model
+            .saturating_add(matrix.saturating_mul(3))
+            .saturating_add(self.factor_bytes as u128)
+            .saturating_add(RUNTIME_ALLOWANCE_BYTES as u128);
+        self.lanczos_bytes = sat((self.lanczos_bytes as u128).saturating_add(w));
+        self.total_bytes = sat((self.total_bytes as u128).saturating_add(w).max(forming));
         self
     }
 

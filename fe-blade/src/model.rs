@@ -21,7 +21,17 @@
 //!   eigen solve, the certificate only when it counts exactly the eigenvalues found;
 //!
 //! ([`crate::sweep`] holds what is carried and the constants)
-//! and the symbolic analysis serves the prestress and the eigen solve alike. Every speed is
+//! and the symbolic analysis serves the prestress and the eigen solve alike.
+//!
+//! A single rotating solve ([`BladeFeModel::modes_at`], [`BladeFeModel::into_modes_at`], a
+//! sweep of one speed) factorizes once before the Sturm count: the prestress's last frozen
+//! factor, the LDLᵀ of A(u_s) = K + K_σ(u_s) − Ω² M_Ω at its start state u_s, preconditions
+//! a block Davidson on the pencil (K_Ω, M) ([`fe_eigen::solve_preconditioned`]) instead of
+//! a shift-invert Lanczos on a new LDLᵀ of K_Ω. Every Davidson step corrects with the true
+//! residual of K_Ω, so the modes are K_Ω's to the same tolerance, with the same Sturm
+//! certificate ([`SolverReport::method`] says `davidson`); should the count find a missed
+//! eigenvalue, the Lanczos takes over from the Davidson's modes. A sweep keeps the Lanczos:
+//! its eigen factor of K_Ω is the next speed's frozen prestress operator. Every speed is
 //! still certified on its own (true residuals, Sturm count) and its frequencies equal a
 //! single-speed solve's ([`BladeFeModel::modes_at`]) to 1e-7 relative (tests/model.rs).
 //!
@@ -44,7 +54,7 @@ use fe_core::rotating::{
 };
 use fe_eigen::{
     EigenSolution, FactorOptions, LanczosOptions, LanczosStart, Ordering, PencilSymbolic,
-    SharedMass, SymmetricPencil,
+    SharedMass, ShiftedFactor, SymmetricPencil,
 };
 use fe_mesh::{BladeMesh, BladeMeshSpec};
 
@@ -57,7 +67,7 @@ use crate::progress::Progress;
 use crate::solution::{
     BackendReport, FeSolution, MemoryReport, PrestressReport, SolverReport, Timings,
 };
-use crate::spec::FeSpec;
+use crate::spec::{EigenSolverChoice, FeSpec};
 pub use crate::sweep::{
     SWEEP_ANDERSON_DEPTH, SWEEP_FROZEN_MAX_RATIO, SWEEP_PRESTRESS_TOLERANCE, SWEEP_REFACTOR_RATIO,
 };
@@ -76,7 +86,7 @@ pub struct BladeFeModel {
     stiffness: SparseColMat<usize, f64>,
     mass: SparseColMat<usize, f64>,
     stations: SpanStations,
-    symbolic: PencilSymbolic,
+    symbolic: Arc<PencilSymbolic>,
     mesh_seconds: f64,
     assembly_seconds: f64,
     analysis_seconds: f64,
@@ -157,7 +167,7 @@ impl BladeFeModel {
             stiffness,
             mass,
             stations,
-            symbolic,
+            symbolic: Arc::new(symbolic),
             mesh_seconds,
             assembly_seconds,
             analysis_seconds,
@@ -179,14 +189,21 @@ impl BladeFeModel {
         n_modes: usize,
         kind: SolveKind,
     ) -> MemoryEstimate {
-        MemoryEstimate::from_model(
+        let estimate = MemoryEstimate::from_model(
             &self.mesh_spec.divisions,
             &self.symbolic,
             n_modes,
             self.spec.block_size,
             omegas.iter().any(|&w| w > 0.0),
             kind,
-        )
+        );
+        match omegas {
+            // one rotating speed: the eigen solve is preconditioned by the prestress's factor
+            [w] if *w > 0.0 && self.spec.eigen_solver == EigenSolverChoice::Auto => {
+                estimate.with_preconditioned_eigen(n_modes, self.spec.block_size)
+            }
+            _ => estimate,
+        }
     }
 
     /// Checks the memory estimate of a solve against the specification's limit before any
@@ -276,17 +293,22 @@ impl BladeFeModel {
     /// ([`crate::twin`]), which saves the factorization of K; the state is the same to the
     /// iteration's tolerance.
     pub fn prestress(&self, omega: f64) -> Result<RotatingState> {
-        Ok(self.prestress_from(omega, &SweepMemo::default(), &())?.0)
+        Ok(self
+            .prestress_from(omega, &SweepMemo::default(), &(), None)?
+            .0)
     }
 
     /// The prestress at Ω started from `memo` (a sweep's earlier speeds) or, cold, from the
-    /// twin when the model has one; with the twin's span divisions and seconds when it did.
-    fn prestress_from(
+    /// twin when the model has one; with the twin's span divisions and seconds when it did,
+    /// and, with `keep_factor`, the iteration's own last frozen factor (the eigen solve's
+    /// preconditioner).
+    fn prestress_from<'s>(
         &self,
         omega: f64,
         memo: &SweepMemo<'_>,
         progress: &dyn Progress,
-    ) -> Result<(RotatingState, Option<TwinStart>)> {
+        keep_factor: Option<&'s PencilSymbolic>,
+    ) -> Result<(RotatingState, Option<TwinStart>, Option<ShiftedFactor<'s>>)> {
         check_omega(omega)?;
         let assembled;
         let terms = match &memo.centrifugal {
@@ -314,37 +336,50 @@ impl BladeFeModel {
         }
         let defaults = PrestressOptions::default();
         let start = PrestressStart {
-            symbolic: Some(&self.symbolic),
+            symbolic: Some(&*self.symbolic),
             displacement: start_u.as_deref(),
             factor: memo.frozen_factor(omega),
         };
+        let options = PrestressOptions {
+            factor: factor_options(&self.spec),
+            acceleration_depth: if memo.sweep {
+                SWEEP_ANDERSON_DEPTH
+            } else {
+                defaults.acceleration_depth
+            },
+            tolerance: if memo.sweep {
+                SWEEP_PRESTRESS_TOLERANCE
+            } else {
+                defaults.tolerance
+            },
+            refactor_ratio: if memo.sweep {
+                SWEEP_REFACTOR_RATIO
+            } else {
+                defaults.refactor_ratio
+            },
+            ..defaults
+        };
+        if let Some(symbolic) = keep_factor {
+            let (state, factor) = RotatingState::stress_stiffened_keeping_factor(
+                &self.assembler,
+                &self.stiffness,
+                terms,
+                omega,
+                &options,
+                &start,
+                symbolic,
+            )?;
+            return Ok((state, twin, factor));
+        }
         let state = RotatingState::stress_stiffened_on(
             &self.assembler,
             &self.stiffness,
             terms,
             omega,
-            &PrestressOptions {
-                factor: factor_options(&self.spec),
-                acceleration_depth: if memo.sweep {
-                    SWEEP_ANDERSON_DEPTH
-                } else {
-                    defaults.acceleration_depth
-                },
-                tolerance: if memo.sweep {
-                    SWEEP_PRESTRESS_TOLERANCE
-                } else {
-                    defaults.tolerance
-                },
-                refactor_ratio: if memo.sweep {
-                    SWEEP_REFACTOR_RATIO
-                } else {
-                    defaults.refactor_ratio
-                },
-                ..defaults
-            },
+            &options,
             &start,
         )?;
-        Ok((state, twin))
+        Ok((state, twin, None))
     }
 
     /// The real-mode rotating stiffness K_Ω = K + K_σ − Ω² M_Ω of a prestress state.
@@ -427,7 +462,12 @@ impl BladeFeModel {
     ) -> Result<Vec<FeSolution>> {
         check_speeds(omegas)?;
         let (memory, keep) = self.check_sweep_memory(omegas, n_modes, SolveKind::Shared)?;
-        let mut memo = SweepMemo::sweep(keep);
+        // One speed is a single solve, with the single solve's options (as `into_sweep`).
+        let mut memo = if omegas.len() == 1 {
+            SweepMemo::default()
+        } else {
+            SweepMemo::sweep(keep)
+        };
         let mut slots: Vec<Option<FeSolution>> = omegas.iter().map(|_| None).collect();
         let order = solve_order(omegas);
         self.solve_speeds(omegas, &order, n_modes, &mut memo, progress, &mut slots)?;
@@ -507,7 +547,16 @@ impl BladeFeModel {
         let mut slots: Vec<Option<FeSolution>> = omegas.iter().map(|_| None).collect();
         self.solve_speeds(omegas, rest, n_modes, &mut memo, progress, &mut slots)?;
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(last, &mut memo, progress)?;
+        // A single cold rotating solve lets the eigen solve precondition with the
+        // prestress's factor instead of factorizing K_Ω.
+        let symbolic = Arc::clone(&self.symbolic);
+        let preconditioned = rest.is_empty() && self.spec.eigen_solver == EigenSolverChoice::Auto;
+        let rotating = self.rotating_part(
+            last,
+            &mut memo,
+            progress,
+            preconditioned.then_some(&*symbolic),
+        )?;
         let start_vectors = memo.vectors.take();
         drop(memo);
         let m = std::mem::replace(&mut self.mass, empty_matrix()?);
@@ -525,6 +574,7 @@ impl BladeFeModel {
             n_modes,
             EigenInput {
                 k,
+                preconditioner: rotating.preconditioner,
                 m: PencilMass::Owned(m),
                 prestress: rotating.report,
                 timings: rotating.timings,
@@ -562,7 +612,9 @@ impl BladeFeModel {
         progress: &dyn Progress,
     ) -> Result<FeSolution> {
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(omega, memo, progress)?;
+        let preconditioned = (!memo.sweep && self.spec.eigen_solver == EigenSolverChoice::Auto)
+            .then_some(&*self.symbolic);
+        let rotating = self.rotating_part(omega, memo, progress, preconditioned)?;
         let k = match rotating.stiffness {
             Some(k) => k,
             None => self.stiffness.clone(),
@@ -577,6 +629,7 @@ impl BladeFeModel {
             n_modes,
             EigenInput {
                 k,
+                preconditioner: rotating.preconditioner,
                 m,
                 prestress: rotating.report,
                 timings: rotating.timings,
@@ -590,12 +643,13 @@ impl BladeFeModel {
     /// The rotating part of one speed: at Ω > 0 the prestress (started from `memo`'s last
     /// states and frozen on its factor, which is released here, before the eigen solve
     /// factorizes) and K_Ω; at rest nothing.
-    pub(crate) fn rotating_part(
+    pub(crate) fn rotating_part<'s>(
         &self,
         omega: f64,
         memo: &mut SweepMemo<'_>,
         progress: &dyn Progress,
-    ) -> Result<RotatingPart> {
+        preconditioned: Option<&'s PencilSymbolic>,
+    ) -> Result<RotatingPart<'s>> {
         check_omega(omega)?;
         let mut timings = Timings {
             mesh: self.mesh_seconds,
@@ -609,6 +663,7 @@ impl BladeFeModel {
                 stiffness: None,
                 report: None,
                 timings,
+                preconditioner: None,
             });
         }
         progress.stage(&format!("centrifugal prestress, Omega = {omega:.2} rad/s"));
@@ -620,7 +675,8 @@ impl BladeFeModel {
                 SpinAxis::default(),
             )?);
         }
-        let (mut state, twin) = self.prestress_from(omega, memo, progress)?;
+        let (mut state, twin, preconditioner) =
+            self.prestress_from(omega, memo, progress, preconditioned)?;
         memo.factor = None;
         let tip = state.mean_displacement(&self.mesh.mesh.node_sets["tip"])?;
         let force = state.root_axial_force([1.0, 0.0, 0.0])?;
@@ -648,6 +704,7 @@ impl BladeFeModel {
             stiffness: Some(k_rot),
             report: Some(report),
             timings,
+            preconditioner,
         })
     }
 
@@ -658,12 +715,13 @@ impl BladeFeModel {
         &'m self,
         omega: f64,
         n_modes: usize,
-        input: EigenInput<'_>,
+        input: EigenInput<'_, '_>,
         memo: &mut SweepMemo<'m>,
         progress: &dyn Progress,
     ) -> Result<FeSolution> {
         let EigenInput {
             k,
+            preconditioner,
             m,
             prestress,
             mut timings,
@@ -692,8 +750,39 @@ impl BladeFeModel {
             keep_factor: memo.keep_factor,
             count_shift: memo.count_shift(omega),
         };
-        let (mut sol, factor) =
-            fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &lanczos_start)?;
+        let (mut sol, factor, method) = match preconditioner {
+            Some(f) => {
+                let davidson = LanczosOptions {
+                    require_sturm: false,
+                    ..options.clone()
+                };
+                let sol = fe_eigen::solve_preconditioned(
+                    &pencil,
+                    &self.symbolic,
+                    f,
+                    &davidson,
+                    lanczos_start.vectors,
+                )?;
+                if sol.sturm.passed {
+                    (sol, None, "davidson")
+                } else {
+                    // The Lanczos recovers missed copies by locking: start it from the
+                    // Davidson's modes (it factorizes K_Ω after all).
+                    let retry = LanczosStart {
+                        vectors: Some(sol.vectors.as_ref()),
+                        ..lanczos_start
+                    };
+                    let (sol, factor) =
+                        fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &retry)?;
+                    (sol, factor, "lanczos")
+                }
+            }
+            None => {
+                let (sol, factor) =
+                    fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &lanczos_start)?;
+                (sol, factor, "lanczos")
+            }
+        };
         drop(pencil);
         if memo.sweep {
             let top = sol.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -717,7 +806,7 @@ impl BladeFeModel {
             &sol.values,
             sol.vectors.as_ref(),
         )?;
-        let solver = solver_report(&sol);
+        let solver = solver_report(&sol, method);
         if memo.sweep {
             memo.vectors = Some(std::mem::replace(&mut sol.vectors, Mat::zeros(0, 0)));
         }
@@ -749,17 +838,23 @@ impl BladeFeModel {
 }
 
 /// What the rotating part of one speed produced.
-pub(crate) struct RotatingPart {
+pub(crate) struct RotatingPart<'m> {
     /// K_Ω (None at rest).
     pub(crate) stiffness: Option<SparseColMat<usize, f64>>,
+    /// The prestress's own last frozen factor, when asked for: the eigen solve's
+    /// preconditioner.
+    pub(crate) preconditioner: Option<ShiftedFactor<'m>>,
     pub(crate) report: Option<PrestressReport>,
     pub(crate) timings: Timings,
 }
 
 /// What the eigen solve of one speed takes: the pencil's matrices, the prestress report and
 /// timings so far, the start directions.
-struct EigenInput<'a> {
+struct EigenInput<'a, 's> {
     k: SparseColMat<usize, f64>,
+    /// The prestress's frozen factor: with it the modes come from the preconditioned
+    /// Davidson solver instead of a factorization of K_Ω.
+    preconditioner: Option<ShiftedFactor<'s>>,
     m: PencilMass,
     prestress: Option<PrestressReport>,
     timings: Timings,
@@ -816,8 +911,9 @@ fn factor_options(spec: &FeSpec) -> FactorOptions {
     }
 }
 
-fn solver_report(sol: &EigenSolution) -> SolverReport {
+fn solver_report(sol: &EigenSolution, method: &str) -> SolverReport {
     SolverReport {
+        method: method.into(),
         sturm_passed: sol.sturm.passed,
         sturm_count_below: sol.sturm.count_below,
         sturm_found_below: sol.sturm.found_below,

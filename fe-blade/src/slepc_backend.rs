@@ -111,7 +111,7 @@ impl BladeFeModel {
     /// [`fe_eigen::slepc::solve_slepc`] (the path [`Self::modes_at_slepc`] takes, for
     /// benchmarks that time the peer's solve on its own). Returns the number of equations.
     pub fn write_pencil_petsc(&self, omega: f64, stem: &Path) -> Result<usize> {
-        let rotating = self.rotating_part(omega, &mut Default::default(), &())?;
+        let rotating = self.rotating_part(omega, &mut Default::default(), &(), None)?;
         let k = rotating.stiffness.as_ref().unwrap_or(self.stiffness());
         write_pencil(stem, k, self.mass())?;
         Ok(k.nrows())
@@ -129,7 +129,7 @@ impl BladeFeModel {
         work_dir: &Path,
     ) -> Result<FeSolution> {
         self.check_modes(n_modes)?;
-        let rotating = self.rotating_part(omega, &mut Default::default(), &())?;
+        let rotating = self.rotating_part(omega, &mut Default::default(), &(), None)?;
         let mut timings = rotating.timings;
         let t = Instant::now();
         let stem = work_dir.join("pencil");
@@ -175,6 +175,7 @@ impl BladeFeModel {
             motions: read.motions,
             prestress: rotating.report,
             solver: SolverReport {
+                method: "slepc".into(),
                 sturm_passed: sturm.is_some_and(|s| s.passed),
                 sturm_count_below: sturm.map_or(0, |s| s.count_below),
                 sturm_found_below: sturm.map_or(0, |s| s.found_below),

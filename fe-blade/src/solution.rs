@@ -64,6 +64,10 @@ pub struct PrestressReport {
 /// The Sturm-sequence check and solver figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SolverReport {
+    /// The eigensolver: `lanczos` (shift-invert on the pencil's own LDLᵀ at σ), `davidson`
+    /// (preconditioned by the prestress's frozen factor, [`fe_eigen::solve_preconditioned`];
+    /// a cold rotating single solve), or the backend's name.
+    pub method: String,
     /// Sturm check passed: no eigenvalue below the top of the band was missed.
     pub sturm_passed: bool,
     /// Eigenvalues below the check shift (negative pivots).

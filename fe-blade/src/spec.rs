@@ -232,6 +232,50 @@ impl FromStr for HourglassChoice {
     }
 }
 
+/// The eigensolver of a single rotating solve (DESIGN.md §5 names the shift-invert Lanczos;
+/// see [`crate::model`] for the preconditioned alternative).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EigenSolverChoice {
+    /// The default: a single rotating solve preconditions a block Davidson with the
+    /// prestress's frozen factor ([`fe_eigen::solve_preconditioned`]), which saves the
+    /// factorization of K_Ω; rest speeds and sweeps use the Lanczos.
+    #[default]
+    Auto,
+    /// The shift-invert Lanczos on the LDLᵀ of the pencil at every speed.
+    Lanczos,
+}
+
+impl EigenSolverChoice {
+    /// The name used in configurations and reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Lanczos => "lanczos",
+        }
+    }
+}
+
+impl fmt::Display for EigenSolverChoice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for EigenSolverChoice {
+    type Err = BladeFeError;
+
+    /// Parses `auto` or `lanczos` (case-insensitive).
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        [Self::Auto, Self::Lanczos]
+            .into_iter()
+            .find(|h| h.name().eq_ignore_ascii_case(text.trim()))
+            .ok_or_else(|| {
+                BladeFeError::invalid("eigen solver", format!("\"{text}\""), "auto or lanczos")
+            })
+    }
+}
+
 /// How to build and solve the FE blade: mesh, element and solver settings. `Default` is the
 /// medium C3D8I mesh with block size 8.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -247,6 +291,8 @@ pub struct FeSpec {
     pub hourglass_scaling: f64,
     /// Lanczos block size: right-hand sides per pass over the factor (1 to 64).
     pub block_size: usize,
+    /// The eigensolver of a single rotating solve.
+    pub eigen_solver: EigenSolverChoice,
     /// Triangular solves and basis products on all threads.
     pub parallel_solve: bool,
     /// Memory limit of a solve, bytes: a model whose estimate ([`crate::memory`]) exceeds it
@@ -263,6 +309,7 @@ impl Default for FeSpec {
             hourglass: HourglassChoice::default(),
             hourglass_scaling: 0.005,
             block_size: 8,
+            eigen_solver: EigenSolverChoice::Auto,
             parallel_solve: false,
             max_memory_bytes: None,
         }

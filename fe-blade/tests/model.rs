@@ -11,7 +11,7 @@
 mod common;
 
 use common::blade;
-use fe_blade::{BladeFeError, BladeFeModel, FeSpec, MeshChoice};
+use fe_blade::{BladeFeError, BladeFeModel, EigenSolverChoice, FeSpec, MeshChoice};
 
 fn spec() -> FeSpec {
     FeSpec {
@@ -181,10 +181,23 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
     let speeds = [0.0, 15.0, 30.0, 37.0, 44.5];
     let model = BladeFeModel::build(&b, &spec()).expect("model");
     let sweep = model.sweep(&speeds, 6).expect("sweep");
+    // the single solves by the Lanczos too, so that the block solves compare like with like
+    let lanczos = BladeFeModel::build(
+        &b,
+        &FeSpec {
+            eigen_solver: EigenSolverChoice::Lanczos,
+            ..spec()
+        },
+    )
+    .expect("model");
     let mut borrowed = 0;
     let mut predicted = 0;
     for (s, &w) in sweep.iter().zip(&speeds) {
-        let alone = model.modes_at(w, 6).expect("solve");
+        let alone = lanczos.modes_at(w, 6).expect("solve");
+        assert_eq!(
+            (s.solver.method.as_str(), alone.solver.method.as_str()),
+            ("lanczos", "lanczos")
+        );
         assert!(s.solver.sturm_passed && alone.solver.sturm_passed);
         assert!(alone.solver.sturm_predicted_shift.is_none());
         predicted += usize::from(s.solver.sturm_predicted_used);
@@ -247,4 +260,55 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
             "no predicted Sturm count was the certificate"
         );
     }
+}
+
+/// A single rotating solve preconditions a block Davidson with the prestress's frozen factor
+/// instead of factorizing K_Ω (`EigenSolverChoice::Auto`); it must give the shift-invert
+/// Lanczos's modes (`EigenSolverChoice::Lanczos`, the same model built again) at 30 and
+/// 44.5 rad/s. Tolerances: frequencies 1e-7 relative (both converge to the solver
+/// tolerance 1e-10 on the true residual; the prestress is the same iteration), residuals
+/// ≤ 1e-10, the same beam reading, the Sturm count passed with the same count below the
+/// same band. The Davidson makes no factorization at σ (`factor_seconds` 0); at rest both
+/// are the Lanczos.
+#[test]
+fn a_single_rotating_solve_preconditioned_by_the_prestress_factor_equals_the_lanczos() {
+    let b = blade();
+    let auto = BladeFeModel::build(&b, &spec()).expect("model");
+    let lanczos = BladeFeModel::build(
+        &b,
+        &FeSpec {
+            eigen_solver: EigenSolverChoice::Lanczos,
+            ..spec()
+        },
+    )
+    .expect("model");
+    for w in [30.0, 44.5] {
+        let d = auto.modes_at(w, 8).expect("Davidson");
+        let l = lanczos.modes_at(w, 8).expect("Lanczos");
+        assert_eq!(d.solver.method, "davidson");
+        assert_eq!(l.solver.method, "lanczos");
+        assert_eq!(d.solver.factor_seconds, 0.0);
+        assert!(d.solver.sturm_passed && l.solver.sturm_passed);
+        assert_eq!(d.solver.sturm_count_below, l.solver.sturm_count_below);
+        assert!(d.solver.max_residual <= 1e-10);
+        for (a, c) in d.modal.modes.iter().zip(&l.modal.modes) {
+            let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
+            assert!(
+                rel < 1e-7,
+                "Omega = {w}: {} vs {}",
+                a.omega_rad_s,
+                c.omega_rad_s
+            );
+            assert_eq!((a.kind, a.order), (c.kind, c.order));
+        }
+        println!(
+            "Omega = {w}: block solves {} (Davidson) vs {} (Lanczos), factor {:.3} s vs {:.3} s",
+            d.solver.block_solves,
+            l.solver.block_solves,
+            d.solver.factor_seconds,
+            l.solver.factor_seconds
+        );
+    }
+    let rest = auto.modes_at(0.0, 8).expect("rest");
+    assert_eq!(rest.solver.method, "lanczos");
 }

@@ -424,6 +424,54 @@ pub(crate) fn solve_stress_stiffened(
     options: &PrestressOptions,
     start: &PrestressStart<'_>,
 ) -> Result<PrestressSolution, FeError> {
+    check_inputs(asm, k, m_omega, f, options, start)?;
+    const START: &str = "K (prestress start)";
+    // The one symbolic analysis of the iteration: the caller's, or computed here (every
+    // matrix of the iteration has the assembler's pattern).
+    match start.symbolic {
+        Some(symbolic) => {
+            iterate_stress_stiffened(asm, k, m_omega, omega, f, options, start, symbolic)
+                .map(|(solution, _)| solution)
+        }
+        None => {
+            let pencil = stiffened_pencil(asm, k, m_omega, None, START)?;
+            let symbolic =
+                PencilSymbolic::analyze(&pencil, &options.factor).map_err(solver_error(START))?;
+            drop(pencil);
+            iterate_stress_stiffened(asm, k, m_omega, omega, f, options, start, &symbolic)
+                .map(|(solution, _)| solution)
+        }
+    }
+}
+
+/// [`solve_stress_stiffened`] on `symbolic` (`start.symbolic` is not looked at), handing
+/// back the iteration's own last frozen factor (`None` when it used the caller's
+/// `start.factor` throughout, or at Ω = 0): the LDLᵀ of A(u_s) = K + K_σ(u_s) − Ω² M_Ω at the
+/// iterate u_s it was made at, near the converged K_Ω, which an eigen solve can use as its
+/// preconditioner.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_stress_stiffened_keeping<'s>(
+    asm: &Assembler<'_>,
+    k: &SparseColMat<usize, f64>,
+    m_omega: &SparseColMat<usize, f64>,
+    omega: f64,
+    f: &[f64],
+    options: &PrestressOptions,
+    start: &PrestressStart<'_>,
+    symbolic: &'s PencilSymbolic,
+) -> Result<(PrestressSolution, Option<ShiftedFactor<'s>>), FeError> {
+    check_inputs(asm, k, m_omega, f, options, start)?;
+    iterate_stress_stiffened(asm, k, m_omega, omega, f, options, start, symbolic)
+}
+
+fn check_inputs(
+    asm: &Assembler<'_>,
+    k: &SparseColMat<usize, f64>,
+    m_omega: &SparseColMat<usize, f64>,
+    f: &[f64],
+    options: &PrestressOptions,
+    start: &PrestressStart<'_>,
+) -> Result<(), FeError> {
     options.validate()?;
     check_pattern(asm, k, "stiffness")?;
     check_pattern(asm, m_omega, "spin softening")?;
@@ -434,7 +482,6 @@ pub(crate) fn solve_stress_stiffened(
             expected: k.nrows(),
         });
     }
-    const START: &str = "K (prestress start)";
     if let Some(u0) = start.displacement {
         if u0.len() != k.nrows() {
             return Err(FeError::LengthMismatch {
@@ -451,18 +498,22 @@ pub(crate) fn solve_stress_stiffened(
             });
         }
     }
-    // The one symbolic analysis of the iteration: the caller's, or computed here (every
-    // matrix of the iteration has the assembler's pattern).
-    let owned_symbolic;
-    let symbolic: &PencilSymbolic = match start.symbolic {
-        Some(s) => s,
-        None => {
-            let pencil = stiffened_pencil(asm, k, m_omega, None, START)?;
-            owned_symbolic =
-                PencilSymbolic::analyze(&pencil, &options.factor).map_err(solver_error(START))?;
-            &owned_symbolic
-        }
-    };
+    Ok(())
+}
+
+/// The modified Newton iteration itself (inputs checked), with its last own frozen factor.
+#[allow(clippy::too_many_arguments)]
+fn iterate_stress_stiffened<'s>(
+    asm: &Assembler<'_>,
+    k: &SparseColMat<usize, f64>,
+    m_omega: &SparseColMat<usize, f64>,
+    omega: f64,
+    f: &[f64],
+    options: &PrestressOptions,
+    start: &PrestressStart<'_>,
+    symbolic: &'s PencilSymbolic,
+) -> Result<(PrestressSolution, Option<ShiftedFactor<'s>>), FeError> {
+    const START: &str = "K (prestress start)";
     // Start: the caller's u₀, F⁻¹ f with the caller's factor F, or u₀ = K⁻¹ f.
     if let Some(f0) = start.factor {
         check_start_factor(f0, k.nrows())?;
@@ -479,18 +530,21 @@ pub(crate) fn solve_stress_stiffened(
         }
     };
     if omega == 0.0 {
-        return Ok(PrestressSolution {
-            displacement: u,
-            iterations: 0,
-            factorizations,
-            relative_change: 0.0,
-        });
+        return Ok((
+            PrestressSolution {
+                displacement: u,
+                iterations: 0,
+                factorizations,
+                relative_change: 0.0,
+            },
+            None,
+        ));
     }
     let factor_at = |u: &[f64]| stiffened_factor(symbolic, asm, k, m_omega, omega, u);
     // The frozen factor: the caller's (`borrowed`) until the first refactorization, else
     // the iteration's own.
     let mut borrowed = start.factor;
-    let mut owned: Option<ShiftedFactor<'_>> = None;
+    let mut owned: Option<ShiftedFactor<'s>> = None;
     let mut stiffened_u = None;
     // Whether the factor in use was computed at the iterate the next update starts from.
     let mut fresh = false;
@@ -539,12 +593,15 @@ pub(crate) fn solve_stress_stiffened(
             for (x, d) in u.iter_mut().zip(&du) {
                 *x += d;
             }
-            return Ok(PrestressSolution {
-                displacement: u,
-                iterations: iteration,
-                factorizations,
-                relative_change: change,
-            });
+            return Ok((
+                PrestressSolution {
+                    displacement: u,
+                    iterations: iteration,
+                    factorizations,
+                    relative_change: change,
+                },
+                owned,
+            ));
         }
         let step = history.increment(&u, du);
         for (x, d) in u.iter_mut().zip(&step) {

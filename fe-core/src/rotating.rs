@@ -20,6 +20,7 @@ use faer::linalg::solvers::Solve;
 use std::sync::Arc;
 
 use faer::sparse::SparseColMat;
+use fe_eigen::{PencilSymbolic, ShiftedFactor};
 use nalgebra::{Matrix3, SVector, Vector3};
 
 use crate::assembly::{Assembler, mat_vec};
@@ -495,7 +496,46 @@ impl RotatingState {
         let solution = crate::prestress::solve_stress_stiffened(
             asm, stiffness, &m_omega, omega, &f, options, start,
         )?;
-        let mut state = Self::finish(asm, terms.axis, omega, solution.displacement, m_omega, true)?;
+        Self::from_prestress(asm, terms.axis, omega, solution, m_omega)
+    }
+
+    /// [`Self::stress_stiffened_on`] on the symbolic analysis `symbolic` (`start.symbolic` is
+    /// not looked at), handing back the iteration's own last frozen factor: the LDLᵀ of
+    /// A(u_s) = K + K_σ(u_s) − Ω² M_Ω at the iterate u_s where it was made (`None` when the
+    /// iteration used `start.factor` throughout). It is the converged K_Ω up to the stress
+    /// stiffness of u − u_s, so an eigen solve can use it as a preconditioner instead of
+    /// factorizing K_Ω ([`fe_eigen::solve_preconditioned`]). The state is the same as
+    /// [`Self::stress_stiffened_on`]'s.
+    pub fn stress_stiffened_keeping_factor<'s>(
+        asm: &Assembler<'_>,
+        stiffness: &SparseColMat<usize, f64>,
+        terms: &CentrifugalTerms,
+        omega: f64,
+        options: &PrestressOptions,
+        start: &PrestressStart<'_>,
+        symbolic: &'s PencilSymbolic,
+    ) -> Result<(Self, Option<ShiftedFactor<'s>>), FeError> {
+        check_omega(omega)?;
+        let f = terms.load(omega)?;
+        let m_omega = Arc::clone(&terms.spin_softening);
+        let (solution, factor) = crate::prestress::solve_stress_stiffened_keeping(
+            asm, stiffness, &m_omega, omega, &f, options, start, symbolic,
+        )?;
+        Ok((
+            Self::from_prestress(asm, terms.axis, omega, solution, m_omega)?,
+            factor,
+        ))
+    }
+
+    /// The state of a converged stress-stiffened prestress, with its iteration figures.
+    fn from_prestress(
+        asm: &Assembler<'_>,
+        axis: SpinAxis,
+        omega: f64,
+        solution: crate::prestress::PrestressSolution,
+        m_omega: Arc<SparseColMat<usize, f64>>,
+    ) -> Result<Self, FeError> {
+        let mut state = Self::finish(asm, axis, omega, solution.displacement, m_omega, true)?;
         state.prestress_iterations = solution.iterations;
         state.prestress_factorizations = solution.factorizations;
         state.prestress_relative_change = solution.relative_change;

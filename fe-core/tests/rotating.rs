@@ -303,3 +303,72 @@ fn centrifugal_terms_assembled_once_give_each_speed_the_same_state() {
     }
     assert!(terms.load(-1.0).is_err());
 }
+
+/// The prestress that hands back its frozen factor (`stress_stiffened_keeping_factor`, what
+/// a single rotating eigen solve preconditions with) reaches bit for bit the state of
+/// `stress_stiffened_on` on the same symbolic analysis, and its factor is the LDLᵀ of
+/// A(u_s) = K + K_σ(u_s) − Ω² M_Ω: positive definite (no negative pivot), at the shift Ω²
+/// of the pencil (K + K_σ, M_Ω), and near the converged K_Ω. Reference for the last: the
+/// iteration's own contraction, F⁻¹K_Ω = I − F⁻¹(A(u_s) − K_Ω) with ‖F⁻¹(A(u_s) − K_Ω)‖
+/// the ratio of successive updates (below 1/2, the refactor threshold, or it would have
+/// refactored); checked on K_Ω's lowest-frequency direction, the prestress displacement u
+/// itself: ‖F⁻¹K_Ω u − u‖ ≤ 0.5 ‖u‖. Given a caller's frozen factor that contracts (the
+/// converged K_Ω's), the iteration makes none of its own and hands back none.
+#[test]
+fn the_prestress_hands_back_its_frozen_factor() {
+    let mesh = beam::cantilever(0.3, L, A, A, [12, 2, 2]);
+    let dofs = DofMap::from_mesh(&mesh, &["x_min"]).unwrap();
+    let asm = Assembler::new(&mesh, &[iso()], ElementKind::C3D8I, dofs).unwrap();
+    let k = asm.assemble_stiffness().unwrap();
+    let terms = rotating::CentrifugalTerms::assemble(&asm, SpinAxis::default()).unwrap();
+    let options = fe_core::PrestressOptions::default();
+    let pencil =
+        fe_eigen::SymmetricPencil::from_matrices(k.clone(), (*terms.spin_softening).clone())
+            .unwrap();
+    let symbolic = fe_eigen::PencilSymbolic::analyze(&pencil, &options.factor).unwrap();
+    let omega = 12.0 / time_scale();
+    let start = fe_core::PrestressStart {
+        symbolic: Some(&symbolic),
+        ..Default::default()
+    };
+    let on = RotatingState::stress_stiffened_on(&asm, &k, &terms, omega, &options, &start).unwrap();
+    let (kept, factor) = RotatingState::stress_stiffened_keeping_factor(
+        &asm,
+        &k,
+        &terms,
+        omega,
+        &options,
+        &fe_core::PrestressStart::default(),
+        &symbolic,
+    )
+    .unwrap();
+    assert_eq!(kept.displacement, on.displacement);
+    assert_eq!(kept.prestress_factorizations, on.prestress_factorizations);
+    let factor = factor.expect("the iteration's own factor");
+    assert_eq!(factor.inertia().negative, 0);
+    assert_eq!(factor.shift(), omega * omega);
+    let k_omega = kept.rotating_stiffness(&k).unwrap();
+    let u = &kept.displacement;
+    let ku = fe_core::assembly::mat_vec(&k_omega, u).unwrap();
+    let back = factor.solve(&ku).unwrap();
+    let norm = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let diff: Vec<f64> = back.iter().zip(u).map(|(a, b)| a - b).collect();
+    let off = norm(&diff) / norm(u);
+    println!("‖F⁻¹K_Ω u − u‖/‖u‖ = {off:e}");
+    assert!(off <= 0.5, "{off:e}");
+    // a caller's factor of the converged K_Ω contracts at once: nothing of its own
+    let converged =
+        fe_eigen::SymmetricPencil::from_matrices(k_omega, (*terms.spin_softening).clone()).unwrap();
+    let f_omega = symbolic.factorize(&converged, 0.0).unwrap();
+    let borrowed = fe_core::PrestressStart {
+        displacement: Some(u),
+        factor: Some(&f_omega),
+        ..Default::default()
+    };
+    let (again, none) = RotatingState::stress_stiffened_keeping_factor(
+        &asm, &k, &terms, omega, &options, &borrowed, &symbolic,
+    )
+    .unwrap();
+    assert!(none.is_none());
+    assert_eq!(again.prestress_factorizations, 0);
+}

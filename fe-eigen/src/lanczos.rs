@@ -22,6 +22,7 @@ use faer::linalg::matmul::matmul;
 use faer::sparse::SparseColMatRef;
 use faer::{Accum, Mat, MatRef, Par, Side};
 
+use crate::basis::{MBasis, dot, relative_residual};
 use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
@@ -173,305 +174,23 @@ pub fn solve(
     solve_pencil(&pencil, &symbolic, options)
 }
 
-// splitmix64: a small deterministic generator for start vectors (no dependency needed).
-struct SplitMix(u64);
-impl SplitMix {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
-
-// The upper-triangular R with RᵀR = G for a small symmetric G, or None when a pivot is not
-// safely positive (relative to the diagonal of G: condition above about 1e10, beyond which
-// CholQR2 loses orthogonality).
-fn upper_cholesky(g: &Mat<f64>) -> Option<Mat<f64>> {
-    let q = g.nrows();
-    let mut r = Mat::<f64>::zeros(q, q);
-    for j in 0..q {
-        let mut d = g[(j, j)];
-        for k in 0..j {
-            d -= r[(k, j)] * r[(k, j)];
-        }
-        if !(d.is_finite() && d > 1e-10 * g[(j, j)]) {
-            return None;
-        }
-        let rjj = d.sqrt();
-        r[(j, j)] = rjj;
-        for i in j + 1..q {
-            let mut s = g[(j, i)];
-            for k in 0..j {
-                s -= r[(k, j)] * r[(k, i)];
-            }
-            r[(j, i)] = s / rjj;
-        }
-    }
-    Some(r)
-}
-
-// Inverse of a small upper-triangular matrix with a non-zero diagonal (back substitution).
-fn upper_triangular_inverse(r: &Mat<f64>) -> Mat<f64> {
-    let q = r.nrows();
-    let mut inv = Mat::<f64>::zeros(q, q);
-    for j in 0..q {
-        inv[(j, j)] = 1.0 / r[(j, j)];
-        for i in (0..j).rev() {
-            let mut s = 0.0;
-            for k in i + 1..=j {
-                s += r[(i, k)] * inv[(k, j)];
-            }
-            inv[(i, j)] = -s / r[(i, i)];
-        }
-    }
-    inv
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
 struct Krylov<'p, 's> {
     pencil: &'p SymmetricPencil,
     // The factorization at σ; released while the Sturm check factorizes at the top of the
     // band (two factors of a large model need not fit in memory together), and made again
     // if the check sends the iteration on.
     factor: Option<ShiftedFactor<'s>>,
+    basis: MBasis<'p>,
     n: usize,
     p: usize,
     ncv: usize,
-    v: Mat<f64>,
-    z: Mat<f64>,
     h: Mat<f64>,
     a: usize,
-    rng: SplitMix,
     par: Par,
     stats: LanczosStats,
 }
 
 impl Krylov<'_, '_> {
-    // x -= V[:, 0..upto] (Z[:, 0..upto]ᵀ x), returning the coefficients (upto × q).
-    fn project_out(&self, upto: usize, x: &mut Mat<f64>) -> Mat<f64> {
-        let q = x.ncols();
-        let mut c = Mat::<f64>::zeros(upto, q);
-        if upto == 0 {
-            return c;
-        }
-        let zs = self.z.as_ref().subcols(0, upto);
-        let vs = self.v.as_ref().subcols(0, upto);
-        matmul(
-            c.as_mut(),
-            Accum::Replace,
-            zs.transpose(),
-            x.as_ref(),
-            1.0,
-            self.par,
-        );
-        matmul(x.as_mut(), Accum::Add, vs, c.as_ref(), -1.0, self.par);
-        c
-    }
-
-    // Block M-orthonormalization of the columns of w (already M-orthogonal to the basis) by
-    // Cholesky QR applied twice (CholQR2, Yamamoto et al. 2015), with mw = M w: the Gram matrix
-    // G = wᵀ(Mw) = RᵀR gives Q = w R⁻¹ and M Q = (M w) R⁻¹ with no further product with M.
-    // Stores Q in V[:, dest..dest+q) and M Q in Z, and returns R (q × q, upper triangular).
-    // Returns None, storing nothing, when the block is numerically rank deficient or heavily
-    // cancelled (a column lost more than 1 - 1e-3 of its M-norm in the projections, or G is
-    // not safely positive definite); the caller then uses the column-by-column `qr_into`.
-    fn cholesky_qr_into(
-        &mut self,
-        w: &Mat<f64>,
-        mw: &Mat<f64>,
-        dest: usize,
-        before: &[f64],
-    ) -> Result<Option<Mat<f64>>, EigenError> {
-        let q = w.ncols();
-        let mut x = w.clone();
-        let mut mx = mw.clone();
-        let mut r_total = Mat::<f64>::identity(q, q);
-        for pass in 0..2 {
-            let mut g = Mat::<f64>::zeros(q, q);
-            matmul(
-                g.as_mut(),
-                Accum::Replace,
-                x.as_ref().transpose(),
-                mx.as_ref(),
-                1.0,
-                self.par,
-            );
-            for c in 0..q {
-                let d = g[(c, c)];
-                // First pass: the surviving M-norm against the norm before projection.
-                let floor = if pass == 0 { 1e-3 * before[c] } else { 0.5 };
-                if !(d.is_finite() && d > floor * floor) {
-                    return Ok(None);
-                }
-            }
-            let r = match upper_cholesky(&g) {
-                Some(r) => r,
-                None => return Ok(None),
-            };
-            let r_inv = upper_triangular_inverse(&r);
-            let mut xn = Mat::<f64>::zeros(self.n, q);
-            let mut mxn = Mat::<f64>::zeros(self.n, q);
-            matmul(
-                xn.as_mut(),
-                Accum::Replace,
-                x.as_ref(),
-                r_inv.as_ref(),
-                1.0,
-                self.par,
-            );
-            matmul(
-                mxn.as_mut(),
-                Accum::Replace,
-                mx.as_ref(),
-                r_inv.as_ref(),
-                1.0,
-                self.par,
-            );
-            x = xn;
-            mx = mxn;
-            let mut next = Mat::<f64>::zeros(q, q);
-            matmul(
-                next.as_mut(),
-                Accum::Replace,
-                r.as_ref(),
-                r_total.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-            r_total = next;
-        }
-        for c in 0..q {
-            self.v
-                .col_as_slice_mut(dest + c)
-                .copy_from_slice(x.col_as_slice(c));
-            self.z
-                .col_as_slice_mut(dest + c)
-                .copy_from_slice(mx.col_as_slice(c));
-        }
-        Ok(Some(r_total))
-    }
-
-    // M x and the M-norms of the columns of x; a clearly negative xᵀMx proves M indefinite.
-    fn m_norms(&mut self, x: &Mat<f64>) -> Result<(Mat<f64>, Vec<f64>), EigenError> {
-        let mut mx = Mat::<f64>::zeros(self.n, x.ncols());
-        self.pencil.m().mul_mat_unchecked(x, &mut mx);
-        self.stats.matvecs += x.ncols();
-        let mut norms = Vec::with_capacity(x.ncols());
-        for c in 0..x.ncols() {
-            let xs = x.col_as_slice(c);
-            let q = dot(xs, mx.col_as_slice(c));
-            let scale = dot(xs, xs) * self.pencil.m_norm();
-            if q < -1e-10 * scale {
-                return Err(EigenError::NotPositiveDefinite {
-                    matrix: "M",
-                    detail: format!(
-                        "a Lanczos vector x has xᵀMx = {q:e} < 0 (‖x‖² ‖M‖ = {scale:e}); \
-                         shift-invert Lanczos needs M positive definite"
-                    ),
-                });
-            }
-            norms.push(q.max(0.0).sqrt());
-        }
-        Ok((mx, norms))
-    }
-
-    // Stores an M-normalized vector x (with mx = M x, norm = ‖x‖_M) in column `col`.
-    fn store(&mut self, col: usize, x: &Mat<f64>, mx: &Mat<f64>, norm: f64) {
-        let inv = 1.0 / norm;
-        for (dst, src) in self
-            .v
-            .col_as_slice_mut(col)
-            .iter_mut()
-            .zip(x.col_as_slice(0))
-        {
-            *dst = src * inv;
-        }
-        for (dst, src) in self
-            .z
-            .col_as_slice_mut(col)
-            .iter_mut()
-            .zip(mx.col_as_slice(0))
-        {
-            *dst = src * inv;
-        }
-    }
-
-    // A random vector M-orthonormal to columns 0..upto, stored in column `col`.
-    fn random_into(&mut self, col: usize, upto: usize) -> Result<(), EigenError> {
-        for _ in 0..5 {
-            let mut x = Mat::<f64>::zeros(self.n, 1);
-            for e in x.col_as_slice_mut(0) {
-                *e = self.rng.next_f64();
-            }
-            let (_, before) = self.m_norms(&x)?;
-            self.project_out(upto, &mut x);
-            self.project_out(upto, &mut x);
-            let (mx, after) = self.m_norms(&x)?;
-            if after[0] > 1e-8 * before[0] && after[0].is_finite() {
-                self.store(col, &x, &mx, after[0]);
-                return Ok(());
-            }
-        }
-        Err(EigenError::InvalidOption {
-            field: "LanczosOptions::krylov_dim",
-            value: format!("{}", self.ncv),
-            expected: format!(
-                "a Krylov dimension the problem (n = {}) can fill with independent vectors",
-                self.n
-            ),
-        })
-    }
-
-    // M-orthonormalizes the columns of w into V[:, dest..dest+q) against everything before
-    // them (CGS2 per column); `before` are the M-norms of w before any projection. Returns
-    // the within-block upper-triangular R (q × q), with zero columns for deflated vectors.
-    fn qr_into(
-        &mut self,
-        w: Mat<f64>,
-        dest: usize,
-        before: &[f64],
-    ) -> Result<Mat<f64>, EigenError> {
-        let q = w.ncols();
-        let mut r = Mat::<f64>::zeros(q, q);
-        for c in 0..q {
-            let mut x = Mat::from_fn(self.n, 1, |i, _| w[(i, c)]);
-            let upto = dest + c;
-            for _ in 0..2 {
-                let coef = self.project_out(upto, &mut x);
-                for rr in 0..c {
-                    r[(rr, c)] += coef[(dest + rr, 0)];
-                }
-            }
-            let (mut mx, mut after) = self.m_norms(&x)?;
-            if after[0] < 1e-3 * before[c] && after[0] > 1e-10 * before[c] {
-                // heavy cancellation: one more pass keeps the basis orthogonal to ε
-                let coef = self.project_out(upto, &mut x);
-                for rr in 0..c {
-                    r[(rr, c)] += coef[(dest + rr, 0)];
-                }
-                let again = self.m_norms(&x)?;
-                mx = again.0;
-                after = again.1;
-            }
-            if after[0].is_nan() || after[0] <= 1e-10 * before[c] || !after[0].is_finite() {
-                for rr in 0..q {
-                    r[(rr, c)] = 0.0;
-                }
-                self.random_into(dest + c, upto)?;
-            } else {
-                r[(c, c)] = after[0];
-                self.store(dest + c, &x, &mx, after[0]);
-            }
-        }
-        Ok(r)
-    }
-
     // The start block: random, or (with `guess`, n × q) p random combinations of the
     // guess's columns, so that each start vector has a component along every guessed
     // direction whatever q is.
@@ -482,17 +201,17 @@ impl Krylov<'_, '_> {
             None => {
                 for c in 0..p {
                     for e in w.col_as_slice_mut(c) {
-                        *e = self.rng.next_f64();
+                        *e = self.basis.rng.next_f64();
                     }
                 }
             }
             Some(x) => {
-                let mix = Mat::from_fn(x.ncols(), p, |_, _| self.rng.next_f64());
+                let mix = Mat::from_fn(x.ncols(), p, |_, _| self.basis.rng.next_f64());
                 matmul(w.as_mut(), Accum::Replace, x, mix.as_ref(), 1.0, self.par);
             }
         }
-        let (_, before) = self.m_norms(&w)?;
-        self.qr_into(w, 0, &before)?;
+        let (_, before) = self.basis.m_norms(&w)?;
+        self.basis.qr_into(w, 0, &before)?;
         self.a = 0;
         Ok(())
     }
@@ -500,7 +219,7 @@ impl Krylov<'_, '_> {
     // Applies Op to the active block [a, a+p) and extends the basis by one block.
     fn step(&mut self) -> Result<(), EigenError> {
         let (a, p) = (self.a, self.p);
-        let mut w = Mat::from_fn(self.n, p, |i, c| self.z[(i, a + c)]);
+        let mut w = Mat::from_fn(self.n, p, |i, c| self.basis.z[(i, a + c)]);
         let t = Instant::now();
         self.factor
             .as_ref()
@@ -509,24 +228,7 @@ impl Krylov<'_, '_> {
         self.stats.solve_seconds += t.elapsed().as_secs_f64();
         self.stats.block_solves += 1;
         self.stats.solves += p;
-        let basis = a + p;
-        let mut c = self.project_out(basis, &mut w);
-        let c2 = self.project_out(basis, &mut w);
-        for i in 0..basis {
-            for j in 0..p {
-                c[(i, j)] += c2[(i, j)];
-            }
-        }
-        // One product with M for the whole block, after the projections (updating M W through
-        // Z = M V instead would lose accuracy to cancellation). The M-norms before projection
-        // follow by Pythagoras, V being M-orthonormal: ‖w‖²_M = ‖w − Vc‖²_M + ‖c‖².
-        let (mw, after) = self.m_norms(&w)?;
-        let before: Vec<f64> = (0..p)
-            .map(|j| {
-                let cc: f64 = (0..basis).map(|i| c[(i, j)] * c[(i, j)]).sum();
-                (after[j] * after[j] + cc).sqrt()
-            })
-            .collect();
+        let (c, mw, before) = self.basis.project_block(a + p, &mut w)?;
         for j in 0..p {
             for i in 0..a {
                 self.h[(i, a + j)] = c[(i, j)];
@@ -537,10 +239,7 @@ impl Krylov<'_, '_> {
                 self.h[(a + i, a + j)] = s;
             }
         }
-        let r = match self.cholesky_qr_into(&w, &mw, a + p, &before)? {
-            Some(r) => r,
-            None => self.qr_into(w, a + p, &before)?,
-        };
+        let r = self.basis.orthonormalize_into(w, &mw, a + p, &before)?;
         for i in 0..p {
             for j in 0..p {
                 self.h[(a + p + i, a + j)] = r[(i, j)];
@@ -555,9 +254,8 @@ impl Krylov<'_, '_> {
         if ncv <= self.ncv {
             return;
         }
-        let (n, old) = (self.n, self.ncv);
-        self.v = Mat::from_fn(n, ncv, |i, j| if j < old { self.v[(i, j)] } else { 0.0 });
-        self.z = Mat::from_fn(n, ncv, |i, j| if j < old { self.z[(i, j)] } else { 0.0 });
+        let old = self.ncv;
+        self.basis.grow(ncv);
         self.h = Mat::from_fn(ncv, ncv, |i, j| {
             if i < old && j < old {
                 self.h[(i, j)]
@@ -582,24 +280,6 @@ impl Krylov<'_, '_> {
         let (a, p, n) = (self.a, self.p, self.n);
         let k = keep.len();
         let sk = Mat::from_fn(a, k, |i, j| s[(i, keep[j])]);
-        let mut vk = Mat::<f64>::zeros(n, k);
-        let mut zk = Mat::<f64>::zeros(n, k);
-        matmul(
-            vk.as_mut(),
-            Accum::Replace,
-            self.v.as_ref().subcols(0, a),
-            sk.as_ref(),
-            1.0,
-            self.par,
-        );
-        matmul(
-            zk.as_mut(),
-            Accum::Replace,
-            self.z.as_ref().subcols(0, a),
-            sk.as_ref(),
-            1.0,
-            self.par,
-        );
         let b = Mat::from_fn(p, a, |i, j| self.h[(a + i, j)]);
         let mut bk = Mat::<f64>::zeros(p, k);
         matmul(
@@ -610,30 +290,25 @@ impl Krylov<'_, '_> {
             1.0,
             Par::Seq,
         );
-        let act_v = Mat::from_fn(n, p, |i, j| self.v[(i, a + j)]);
-        let act_z = Mat::from_fn(n, p, |i, j| self.z[(i, a + j)]);
-        for j in 0..k {
-            self.v
-                .col_as_slice_mut(j)
-                .copy_from_slice(vk.col_as_slice(j));
-            self.z
-                .col_as_slice_mut(j)
-                .copy_from_slice(zk.col_as_slice(j));
-        }
+        let act_v = Mat::from_fn(n, p, |i, j| self.basis.v[(i, a + j)]);
+        let act_z = Mat::from_fn(n, p, |i, j| self.basis.z[(i, a + j)]);
+        self.basis.rotate(a, &sk);
         self.h.fill(0.0);
         for (j, &idx) in keep.iter().enumerate() {
             self.h[(j, j)] = theta[idx];
         }
         if fresh {
             for c in 0..p {
-                self.random_into(k + c, k + c)?;
+                self.basis.random_into(k + c, k + c)?;
             }
         } else {
             for j in 0..p {
-                self.v
+                self.basis
+                    .v
                     .col_as_slice_mut(k + j)
                     .copy_from_slice(act_v.col_as_slice(j));
-                self.z
+                self.basis
+                    .z
                     .col_as_slice_mut(k + j)
                     .copy_from_slice(act_z.col_as_slice(j));
             }
@@ -698,7 +373,7 @@ fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candid
     matmul(
         x.as_mut(),
         Accum::Replace,
-        kr.v.as_ref().subcols(0, a),
+        kr.basis.v.as_ref().subcols(0, a),
         st.as_ref(),
         1.0,
         kr.par,
@@ -706,7 +381,7 @@ fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candid
     matmul(
         mx.as_mut(),
         Accum::Replace,
-        kr.z.as_ref().subcols(0, a),
+        kr.basis.z.as_ref().subcols(0, a),
         st.as_ref(),
         1.0,
         kr.par,
@@ -720,14 +395,8 @@ fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candid
     for j in 0..t {
         let (xj, kxj, mxj) = (x.col_as_slice(j), kx.col_as_slice(j), mx.col_as_slice(j));
         let lambda = dot(xj, kxj) / dot(xj, mxj);
-        let r2: f64 = kxj
-            .iter()
-            .zip(mxj)
-            .map(|(k, m)| (k - lambda * m).powi(2))
-            .sum();
-        let xn = dot(xj, xj).sqrt();
         values.push(lambda);
-        residuals.push(r2.sqrt() / (knorm * xn));
+        residuals.push(relative_residual(xj, kxj, mxj, lambda, knorm));
     }
     Candidates {
         values,
@@ -736,7 +405,7 @@ fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candid
     }
 }
 
-fn validate(options: &LanczosOptions, n: usize) -> Result<(), EigenError> {
+pub(crate) fn validate(options: &LanczosOptions, n: usize) -> Result<(), EigenError> {
     let bad = |field: &'static str, value: String, expected: String| {
         Err(EigenError::InvalidOption {
             field,
@@ -785,7 +454,7 @@ fn validate(options: &LanczosOptions, n: usize) -> Result<(), EigenError> {
     Ok(())
 }
 
-fn validate_start(x: MatRef<'_, f64>, n: usize) -> Result<(), EigenError> {
+pub(crate) fn validate_start(x: MatRef<'_, f64>, n: usize) -> Result<(), EigenError> {
     if x.nrows() != n || x.ncols() == 0 {
         return Err(EigenError::InvalidOption {
             field: "LanczosStart::vectors",
@@ -920,14 +589,12 @@ pub fn solve_pencil_from<'s>(
         let mut kr = Krylov {
             pencil,
             factor: Some(factor),
+            basis: MBasis::new(pencil.m(), pencil.m_norm(), ncv, options.seed, par),
             n,
             p,
             ncv,
-            v: Mat::zeros(n, ncv),
-            z: Mat::zeros(n, ncv),
             h: Mat::zeros(ncv, ncv),
             a: 0,
-            rng: SplitMix(options.seed),
             par,
             stats: LanczosStats {
                 restarts: 0,
@@ -1117,6 +784,7 @@ fn iterate<'s>(
             let vectors = Mat::from_fn(n, sel.len(), |i, j| cand.vectors[(i, sel[j])]);
             let residuals = sel.iter().map(|&j| cand.residuals[j]).collect();
             kr.stats.total_seconds = t_total.elapsed().as_secs_f64();
+            kr.stats.matvecs += std::mem::take(&mut kr.basis.matvecs);
             let solution = EigenSolution {
                 values,
                 vectors,

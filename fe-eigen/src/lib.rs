@@ -9,6 +9,9 @@
 //!   numeric for any σ and for new values on the same pattern), block solves, inertia.
 //! - [`lanczos`]: shift-invert thick-restart block Lanczos in the M-inner product with full
 //!   reorthogonalization and convergence on the true residual ‖Kx − λMx‖/(‖K‖‖x‖).
+//! - [`davidson`]: block generalized Davidson preconditioned by the LDLᵀ of a nearby matrix
+//!   (a rotating blade's prestress factor), certified the same way, for pencils whose own
+//!   factorization can be saved.
 //! - [`sturm`]: the Sturm-sequence check that no eigenvalue in the band was missed.
 //! - [`dense`]: a dense reference solver for small problems.
 //! - [`huge_pages`]: an opt-in global allocator that puts large blocks (the factor) on
@@ -50,6 +53,8 @@
 //! ```
 #![warn(missing_docs)]
 
+pub(crate) mod basis;
+pub mod davidson;
 pub mod dense;
 pub mod error;
 pub mod factor;
@@ -60,6 +65,7 @@ pub mod pencil;
 pub mod slepc;
 pub mod sturm;
 
+pub use davidson::solve_preconditioned;
 pub use error::EigenError;
 pub use factor::{FactorOptions, FactorScalar, FactorizationBytes, PencilSymbolic, ShiftedFactor};
 pub use lanczos::{

@@ -93,6 +93,10 @@ pub struct MeshOptions {
     /// the default) or stiffness (the Abaqus/CalculiX form, for comparisons with them).
     #[arg(long, value_name = "FORM")]
     pub hourglass: Option<fe_blade::HourglassChoice>,
+    /// Eigensolver of a single rotating solve: auto (a block Davidson preconditioned by the
+    /// prestress's factor, the default) or lanczos (shift-invert Lanczos on a new LDLᵀ).
+    #[arg(long, value_name = "SOLVER")]
+    pub eigen_solver: Option<fe_blade::EigenSolverChoice>,
     /// The FE memory limit (`--max-memory`).
     #[command(flatten)]
     pub memory: MemoryOption,

@@ -141,6 +141,11 @@ pub struct FeSettings {
     /// costing about the same because the solve is bound by reading the factor).
     #[serde(default = "default_block_size")]
     pub block_size: usize,
+    /// Eigensolver of a single rotating FE solve: `auto` (default: a block Davidson
+    /// preconditioned by the prestress's factor, one factorization fewer) or `lanczos` (the
+    /// shift-invert Lanczos on the LDLᵀ of K_Ω; `--eigen-solver` overrides it).
+    #[serde(default)]
+    pub eigen_solver: fe_blade::EigenSolverChoice,
     /// Run the triangular solves and the Lanczos basis products on all threads (faer's
     /// parallel supernodal solve) instead of one.
     #[serde(default)]
@@ -354,6 +359,7 @@ impl BladeConfig {
             hourglass: self.fe.hourglass,
             hourglass_scaling: self.fe.hourglass_scaling,
             block_size: self.fe.block_size,
+            eigen_solver: self.fe.eigen_solver,
             parallel_solve: self.fe.parallel_solve,
             // validated in `validate` (finite, > 0)
             max_memory_bytes: self

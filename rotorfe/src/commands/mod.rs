@@ -236,6 +236,9 @@ pub fn fe_spec(cfg: &BladeConfig, mesh: &MeshOptions) -> Result<FeSpec, RotorfeE
     if let Some(hourglass) = mesh.hourglass {
         spec.hourglass = hourglass;
     }
+    if let Some(solver) = mesh.eigen_solver {
+        spec.eigen_solver = solver;
+    }
     Ok(spec)
 }
 
