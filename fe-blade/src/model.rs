@@ -642,7 +642,9 @@ impl BladeFeModel {
 
     /// The rotating part of one speed: at Ω > 0 the prestress (started from `memo`'s last
     /// states and frozen on its factor, which is released here, before the eigen solve
-    /// factorizes) and K_Ω; at rest nothing.
+    /// factorizes) and K_Ω; at rest nothing. With `preconditioned` (the model's symbolic
+    /// analysis), the prestress's own last frozen factor is handed on as the eigen solve's
+    /// preconditioner instead of being freed.
     pub(crate) fn rotating_part<'s>(
         &self,
         omega: f64,
