@@ -46,10 +46,11 @@ use crate::basis::{MBasis, dot, relative_residual};
 use crate::error::EigenError;
 use crate::factor::{PencilSymbolic, ShiftedFactor};
 use crate::lanczos::{
-    EigenSolution, LanczosOptions, LanczosStats, Wanted, basis_size, validate, validate_start,
+    EigenSolution, LanczosOptions, LanczosStats, Wanted, basis_par, checked_basis_size, validate,
+    validate_start,
 };
 use crate::pencil::SymmetricPencil;
-use crate::sturm::{SturmCount, check_band_certified};
+use crate::sturm::check_band_certified;
 
 /// The Davidson iterates to [`DAVIDSON_RESIDUAL_MARGIN`] × the tolerance before it returns.
 ///
@@ -74,7 +75,7 @@ const STAGNATION_STEPS: usize = 3;
 /// in the basis) or from a random block.
 ///
 /// Options used: `n_wanted`, `tolerance`, `max_restarts`, `krylov_dim`, `block_size` (see
-/// [`basis_size`]), `seed`, the Sturm fields and `require_sturm`; `wanted` must be
+/// [`crate::lanczos::basis_size`]), `seed`, the Sturm fields and `require_sturm`; `wanted` must be
 /// [`Wanted::LowestAbove`] (the lowest eigenvalues: σ enters only the Sturm margin). The
 /// preconditioner is consumed and freed before the Sturm count. The solution's
 /// `count_below_shift` is the number of returned eigenvalues below σ (the count certifies
@@ -110,20 +111,8 @@ pub fn solve_preconditioned<'s>(
     if let Some(x) = start {
         validate_start(x, n)?;
     }
-    let nev = options.n_wanted;
-    let (p, ncv) = basis_size(n, options);
-    if ncv < nev + 2 * p {
-        return Err(EigenError::InvalidOption {
-            field: "LanczosOptions::krylov_dim",
-            value: ncv.to_string(),
-            expected: format!("at least n_wanted + 2·block_size = {}", nev + 2 * p),
-        });
-    }
-    let par = if symbolic.options().parallel_solve && rayon::current_num_threads() > 1 {
-        Par::rayon(0)
-    } else {
-        Par::Seq
-    };
+    let (p, ncv) = checked_basis_size(n, options)?;
+    let par = basis_par(symbolic);
     let mut dv = Davidson {
         pencil,
         basis: MBasis::new(pencil.m(), pencil.m_norm(), ncv, options.seed, par),
@@ -131,20 +120,7 @@ pub fn solve_preconditioned<'s>(
         h: Mat::zeros(ncv, ncv),
         m: 0,
         par,
-        stats: LanczosStats {
-            restarts: 0,
-            block_solves: 0,
-            solves: 0,
-            matvecs: 0,
-            krylov_dim: ncv,
-            block_size: p,
-            sturm_recoveries: 0,
-            factor_seconds: 0.0,
-            solve_seconds: 0.0,
-            sturm_seconds: 0.0,
-            sturm_count: SturmCount::double(),
-            total_seconds: 0.0,
-        },
+        stats: LanczosStats::start(ncv, p, 0.0),
     };
     dv.start(start, p)?;
     let converged = dv.iterate(&preconditioner, options, p)?;

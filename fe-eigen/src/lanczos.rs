@@ -488,6 +488,54 @@ pub fn basis_size(n: usize, options: &LanczosOptions) -> (usize, usize) {
     (p, options.krylov_dim.unwrap_or(default_ncv).min(n))
 }
 
+/// [`basis_size`], required to hold the wanted pairs and two blocks (an error naming
+/// `krylov_dim` otherwise).
+pub(crate) fn checked_basis_size(
+    n: usize,
+    options: &LanczosOptions,
+) -> Result<(usize, usize), EigenError> {
+    let nev = options.n_wanted;
+    let (p, ncv) = basis_size(n, options);
+    if ncv < nev + 2 * p {
+        return Err(EigenError::InvalidOption {
+            field: "LanczosOptions::krylov_dim",
+            value: ncv.to_string(),
+            expected: format!("at least n_wanted + 2·block_size = {}", nev + 2 * p),
+        });
+    }
+    Ok((p, ncv))
+}
+
+/// The parallelism of the basis products: every thread with `parallel_solve`, else one.
+pub(crate) fn basis_par(symbolic: &PencilSymbolic) -> Par {
+    if symbolic.options().parallel_solve && rayon::current_num_threads() > 1 {
+        Par::rayon(0)
+    } else {
+        Par::Seq
+    }
+}
+
+impl LanczosStats {
+    /// The counters of a run that has done nothing yet, on a basis of `krylov_dim` columns
+    /// with block size `block_size`, after a factorization of `factor_seconds`.
+    pub(crate) fn start(krylov_dim: usize, block_size: usize, factor_seconds: f64) -> Self {
+        Self {
+            restarts: 0,
+            block_solves: 0,
+            solves: 0,
+            matvecs: 0,
+            krylov_dim,
+            block_size,
+            sturm_recoveries: 0,
+            factor_seconds,
+            solve_seconds: 0.0,
+            sturm_seconds: 0.0,
+            sturm_count: SturmCount::double(),
+            total_seconds: 0.0,
+        }
+    }
+}
+
 /// Shift-invert thick-restart block Lanczos on an analysed pencil (reuse `symbolic` across
 /// shifts and across new values of K and M on the same patterns).
 ///
@@ -546,15 +594,7 @@ pub fn solve_pencil_from<'s>(
     if let Some(x) = start.vectors {
         validate_start(x, n)?;
     }
-    let nev = options.n_wanted;
-    let (p, ncv) = basis_size(n, options);
-    if ncv < nev + 2 * p {
-        return Err(EigenError::InvalidOption {
-            field: "LanczosOptions::krylov_dim",
-            value: ncv.to_string(),
-            expected: format!("at least n_wanted + 2·block_size = {}", nev + 2 * p),
-        });
-    }
+    let (p, ncv) = checked_basis_size(n, options)?;
     let sigma = options.shift;
     // The predicted count (a sweep's): its factorization runs on its own thread, into the
     // rayon pool, from the start: beside the factorization at σ (neither fills two cores on
@@ -581,11 +621,7 @@ pub fn solve_pencil_from<'s>(
         let factor = symbolic.factorize(pencil, sigma)?;
         let factor_seconds = t.elapsed().as_secs_f64();
         let count_below_shift = factor.inertia().negative;
-        let par = if symbolic.options().parallel_solve && rayon::current_num_threads() > 1 {
-            Par::rayon(0)
-        } else {
-            Par::Seq
-        };
+        let par = basis_par(symbolic);
         let mut kr = Krylov {
             pencil,
             factor: Some(factor),
@@ -596,20 +632,7 @@ pub fn solve_pencil_from<'s>(
             h: Mat::zeros(ncv, ncv),
             a: 0,
             par,
-            stats: LanczosStats {
-                restarts: 0,
-                block_solves: 0,
-                solves: 0,
-                matvecs: 0,
-                krylov_dim: ncv,
-                block_size: p,
-                sturm_recoveries: 0,
-                factor_seconds,
-                solve_seconds: 0.0,
-                sturm_seconds: 0.0,
-                sturm_count: SturmCount::double(),
-                total_seconds: 0.0,
-            },
+            stats: LanczosStats::start(ncv, p, factor_seconds),
         };
         kr.start(start.vectors)?;
         iterate(
