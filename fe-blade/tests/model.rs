@@ -13,6 +13,21 @@ mod common;
 use common::blade;
 use fe_blade::{BladeFeError, BladeFeModel, EigenSolverChoice, FeSpec, MeshChoice};
 
+/// Every frequency of `a` within 1e-7 relative of `c`'s, with the same beam reading (kind
+/// and order); `w` names the speed in the message.
+fn assert_same_modes(a: &fe_blade::FeSolution, c: &fe_blade::FeSolution, w: f64) {
+    for (x, y) in a.modal.modes.iter().zip(&c.modal.modes) {
+        let rel = (x.omega_rad_s - y.omega_rad_s).abs() / y.omega_rad_s;
+        assert!(
+            rel < 1e-7,
+            "Omega = {w}: {} vs {} rad/s",
+            x.omega_rad_s,
+            y.omega_rad_s
+        );
+        assert_eq!((x.kind, x.order), (y.kind, y.order));
+    }
+}
+
 fn spec() -> FeSpec {
     FeSpec {
         mesh: "40x3x16".parse::<MeshChoice>().expect("divisions"),
@@ -33,21 +48,12 @@ fn a_sweep_on_one_model_equals_separate_solves() {
             .into_modes_at(w, 6, &())
             .expect("solve");
         assert!(s.solver.sturm_passed && alone.solver.sturm_passed);
-        for (a, c) in s.modal.modes.iter().zip(&alone.modal.modes) {
-            // Tolerance: the prestress stops at a relative change of 1e-6 from either start,
-            // which moves the frequencies by far less than 1e-7 (fe-core's prestress tests).
-            // Both solves use the same (reproducible) METIS ordering; a different ordering
-            // alone moves the first flap frequency of this slender brick model by up to 6e-7
-            // (rounding in a factorization of condition ~1e11), which is why 1e-7 needs it.
-            let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
-            assert!(
-                rel < 1e-7,
-                "Omega = {w}: {} vs {} rad/s",
-                a.omega_rad_s,
-                c.omega_rad_s
-            );
-            assert_eq!((a.kind, a.order), (c.kind, c.order));
-        }
+        // Tolerance: the prestress stops at a relative change of 1e-6 from either start,
+        // which moves the frequencies by far less than 1e-7 (fe-core's prestress tests).
+        // Both solves use the same (reproducible) METIS ordering; a different ordering
+        // alone moves the first flap frequency of this slender brick model by up to 6e-7
+        // (rounding in a factorization of condition ~1e11), which is why 1e-7 needs it.
+        assert_same_modes(s, &alone, w);
         // The mesh is shared, not copied, across the speeds of a sweep.
         assert!(std::sync::Arc::ptr_eq(&s.blade, &sweep[0].blade));
     }
@@ -201,16 +207,7 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
         assert!(s.solver.sturm_passed && alone.solver.sturm_passed);
         assert!(alone.solver.sturm_predicted_shift.is_none());
         predicted += usize::from(s.solver.sturm_predicted_used);
-        for (a, c) in s.modal.modes.iter().zip(&alone.modal.modes) {
-            let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
-            assert!(
-                rel < 1e-7,
-                "Omega = {w}: {} vs {}",
-                a.omega_rad_s,
-                c.omega_rad_s
-            );
-            assert_eq!((a.kind, a.order), (c.kind, c.order));
-        }
+        assert_same_modes(s, &alone, w);
         if let (Some(p), Some(q)) = (s.prestress, alone.prestress) {
             let d: f64 = (0..3)
                 .map(|i| (p.tip_displacement_m[i] - q.tip_displacement_m[i]).powi(2))
@@ -291,16 +288,7 @@ fn a_single_rotating_solve_preconditioned_by_the_prestress_factor_equals_the_lan
         assert!(d.solver.sturm_passed && l.solver.sturm_passed);
         assert_eq!(d.solver.sturm_count_below, l.solver.sturm_count_below);
         assert!(d.solver.max_residual <= 1e-10);
-        for (a, c) in d.modal.modes.iter().zip(&l.modal.modes) {
-            let rel = (a.omega_rad_s - c.omega_rad_s).abs() / c.omega_rad_s;
-            assert!(
-                rel < 1e-7,
-                "Omega = {w}: {} vs {}",
-                a.omega_rad_s,
-                c.omega_rad_s
-            );
-            assert_eq!((a.kind, a.order), (c.kind, c.order));
-        }
+        assert_same_modes(&d, &l, w);
         println!(
             "Omega = {w}: block solves {} (Davidson) vs {} (Lanczos), factor {:.3} s vs {:.3} s",
             d.solver.block_solves,
