@@ -758,25 +758,37 @@ impl BladeFeModel {
                     require_sturm: false,
                     ..options.clone()
                 };
-                let sol = fe_eigen::solve_preconditioned(
+                match fe_eigen::solve_preconditioned(
                     &pencil,
                     &self.symbolic,
                     f,
                     &davidson,
                     lanczos_start.vectors,
-                )?;
-                if sol.sturm.passed {
-                    (sol, None, "davidson")
-                } else {
+                ) {
+                    Ok(sol) if sol.sturm.passed => (sol, None, "davidson"),
                     // The Lanczos recovers missed copies by locking: start it from the
                     // Davidson's modes (it factorizes K_Ω after all).
-                    let retry = LanczosStart {
-                        vectors: Some(sol.vectors.as_ref()),
-                        ..lanczos_start
-                    };
-                    let (sol, factor) =
-                        fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &retry)?;
-                    (sol, factor, "lanczos")
+                    Ok(sol) => {
+                        let retry = LanczosStart {
+                            vectors: Some(sol.vectors.as_ref()),
+                            ..lanczos_start
+                        };
+                        let (sol, factor) =
+                            fe_eigen::solve_pencil_from(&pencil, &self.symbolic, &options, &retry)?;
+                        (sol, factor, "lanczos")
+                    }
+                    // A preconditioner too far from K_Ω to converge: the Lanczos on K_Ω's
+                    // own factor.
+                    Err(fe_eigen::EigenError::NotConverged { .. }) => {
+                        let (sol, factor) = fe_eigen::solve_pencil_from(
+                            &pencil,
+                            &self.symbolic,
+                            &options,
+                            &lanczos_start,
+                        )?;
+                        (sol, factor, "lanczos")
+                    }
+                    Err(e) => return Err(e.into()),
                 }
             }
             None => {

@@ -28,6 +28,14 @@ fn assert_same_modes(a: &fe_blade::FeSolution, c: &fe_blade::FeSolution, w: f64)
     }
 }
 
+/// [`spec`] with the shift-invert Lanczos for every speed.
+fn lanczos_spec() -> FeSpec {
+    FeSpec {
+        eigen_solver: EigenSolverChoice::Lanczos,
+        ..spec()
+    }
+}
+
 fn spec() -> FeSpec {
     FeSpec {
         mesh: "40x3x16".parse::<MeshChoice>().expect("divisions"),
@@ -188,14 +196,7 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
     let model = BladeFeModel::build(&b, &spec()).expect("model");
     let sweep = model.sweep(&speeds, 6).expect("sweep");
     // the single solves by the Lanczos too, so that the block solves compare like with like
-    let lanczos = BladeFeModel::build(
-        &b,
-        &FeSpec {
-            eigen_solver: EigenSolverChoice::Lanczos,
-            ..spec()
-        },
-    )
-    .expect("model");
+    let lanczos = BladeFeModel::build(&b, &lanczos_spec()).expect("model");
     let mut borrowed = 0;
     let mut predicted = 0;
     for (s, &w) in sweep.iter().zip(&speeds) {
@@ -271,14 +272,7 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
 fn a_single_rotating_solve_preconditioned_by_the_prestress_factor_equals_the_lanczos() {
     let b = blade();
     let auto = BladeFeModel::build(&b, &spec()).expect("model");
-    let lanczos = BladeFeModel::build(
-        &b,
-        &FeSpec {
-            eigen_solver: EigenSolverChoice::Lanczos,
-            ..spec()
-        },
-    )
-    .expect("model");
+    let lanczos = BladeFeModel::build(&b, &lanczos_spec()).expect("model");
     for w in [30.0, 44.5] {
         let d = auto.modes_at(w, 8).expect("Davidson");
         let l = lanczos.modes_at(w, 8).expect("Lanczos");

@@ -212,14 +212,7 @@ impl<'p> MBasis<'p> {
             );
             r_total = next;
         }
-        for c in 0..q {
-            self.v
-                .col_as_slice_mut(dest + c)
-                .copy_from_slice(x.col_as_slice(c));
-            self.z
-                .col_as_slice_mut(dest + c)
-                .copy_from_slice(mx.col_as_slice(c));
-        }
+        self.put_columns(dest, &x, &mx);
         Ok(Some(r_total))
     }
 
@@ -383,6 +376,18 @@ impl<'p> MBasis<'p> {
         Ok((c, mw, before))
     }
 
+    /// Columns [dest, dest + q) of V and Z ← x and mx (n × q each).
+    pub(crate) fn put_columns(&mut self, dest: usize, x: &Mat<f64>, mx: &Mat<f64>) {
+        for c in 0..x.ncols() {
+            self.v
+                .col_as_slice_mut(dest + c)
+                .copy_from_slice(x.col_as_slice(c));
+            self.z
+                .col_as_slice_mut(dest + c)
+                .copy_from_slice(mx.col_as_slice(c));
+        }
+    }
+
     /// Grows the basis to `ncv` columns (no-op when it has as many).
     pub(crate) fn grow(&mut self, ncv: usize) {
         if ncv <= self.ncv {
@@ -416,13 +421,6 @@ impl<'p> MBasis<'p> {
             1.0,
             self.par,
         );
-        for j in 0..k {
-            self.v
-                .col_as_slice_mut(j)
-                .copy_from_slice(vk.col_as_slice(j));
-            self.z
-                .col_as_slice_mut(j)
-                .copy_from_slice(zk.col_as_slice(j));
-        }
+        self.put_columns(0, &vk, &zk);
     }
 }

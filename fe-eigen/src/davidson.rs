@@ -69,6 +69,12 @@ pub const DAVIDSON_RESIDUAL_MARGIN: f64 = 0.1;
 /// the tolerance (but not the margin) is accepted: the residuals' round-off floor.
 const STAGNATION_STEPS: usize = 3;
 
+/// Iterations without a smaller largest band residual after which a band still above the
+/// tolerance is [`EigenError::NotConverged`]: a tolerance below the round-off floor, or a
+/// preconditioner too far from the pencil. (`max_restarts` alone would allow about three
+/// block solves per restart, hundreds of passes over the factor, before saying so.)
+pub const DAVIDSON_STALL_LIMIT: usize = 20;
+
 /// The lowest `options.n_wanted` eigenpairs of the pencil by block generalized Davidson
 /// preconditioned with `preconditioner`, the LDLᵀ of a symmetric matrix near K − σM on the
 /// pencil's pattern (module documentation), started from `start` (n × q, the columns are put
@@ -83,7 +89,8 @@ const STAGNATION_STEPS: usize = 3;
 ///
 /// Errors: invalid options or start, a wrong-size preconditioner, a non-finite residual (a
 /// preconditioner that is singular in practice), [`EigenError::NotConverged`] when the
-/// restart budget runs out, and with `require_sturm` a failed count.
+/// restart budget runs out or the band's residual stops falling above the tolerance
+/// ([`DAVIDSON_STALL_LIMIT`]), and with `require_sturm` a failed count.
 pub fn solve_preconditioned<'s>(
     pencil: &SymmetricPencil,
     symbolic: &'s PencilSymbolic,
@@ -367,7 +374,7 @@ impl Davidson<'_> {
                     });
                 }
             }
-            if self.stats.restarts >= options.max_restarts {
+            if self.stats.restarts >= options.max_restarts || stalled >= DAVIDSON_STALL_LIMIT {
                 let converged = nev.min(t) - unconverged.len();
                 return Err(EigenError::NotConverged {
                     restarts: self.stats.restarts,

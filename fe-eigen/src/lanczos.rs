@@ -302,16 +302,7 @@ impl Krylov<'_, '_> {
                 self.basis.random_into(k + c, k + c)?;
             }
         } else {
-            for j in 0..p {
-                self.basis
-                    .v
-                    .col_as_slice_mut(k + j)
-                    .copy_from_slice(act_v.col_as_slice(j));
-                self.basis
-                    .z
-                    .col_as_slice_mut(k + j)
-                    .copy_from_slice(act_z.col_as_slice(j));
-            }
+            self.basis.put_columns(k, &act_v, &act_z);
             for i in 0..p {
                 for j in 0..k {
                     self.h[(k + i, j)] = bk[(i, j)];

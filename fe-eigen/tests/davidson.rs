@@ -159,3 +159,31 @@ fn bad_input_is_a_named_error() {
         other => panic!("expected NonFinite, got {other:?}"),
     }
 }
+
+/// A tolerance below the residuals' round-off floor (1e-20 relative: double precision gives
+/// about 1e-16) cannot be met: the band's residual stops falling and, after
+/// `DAVIDSON_STALL_LIMIT` steps without progress, the solver says so (`NotConverged`, with
+/// the pairs it did converge to 1e-20: none) long before the restart budget, instead of
+/// passing over the factor hundreds of times.
+#[test]
+fn an_unreachable_tolerance_stalls_into_a_named_error() {
+    let (k, m) = laplace_grid(10, 10, 1, 1.0);
+    let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+    let symbolic = PencilSymbolic::analyze(&pencil, &FactorOptions::default()).expect("analysis");
+    let options = LanczosOptions {
+        n_wanted: 4,
+        block_size: 2,
+        tolerance: 1e-20,
+        ..Default::default()
+    };
+    let f = symbolic.factorize(&pencil, 0.0).expect("factor");
+    match solve_preconditioned(&pencil, &symbolic, f, &options, None) {
+        Err(EigenError::NotConverged {
+            restarts, wanted, ..
+        }) => {
+            assert_eq!(wanted, 4);
+            assert!(restarts < options.max_restarts, "{restarts} restarts");
+        }
+        other => panic!("expected NotConverged, got {other:?}"),
+    }
+}
