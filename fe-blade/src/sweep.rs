@@ -144,7 +144,10 @@ impl SweepMemo<'_> {
     /// The predicted Sturm shift at Ω ([`fe_eigen::LanczosStart::count_shift`]): the middle
     /// (geometric mean) of the gap between the band's top eigenvalue and the next one, each
     /// extrapolated linearly in Ω² through the last two speeds (Southwell: ω² ≈ ω₀² + k Ω²
-    /// for a rotating beam), or the last speed's gap as it is after one speed. `None` outside
+    /// for a rotating beam), or the last speed's gap as it is after one speed (not after a
+    /// rest speed alone for a rotating one: on the medium Bo 105 mesh the rest band's gap
+    /// missed the 53.4 rad/s band every time, and its factorization, beside the eigen
+    /// factorization, only slowed that down). `None` outside
     /// sweeps that keep their factor (the prediction's factorization runs beside it), before
     /// the first speed, or when the predicted gap has closed (a veering of the last mode
     /// with the next). A wrong prediction costs a factorization, never the certificate.
@@ -159,8 +162,9 @@ impl SweepMemo<'_> {
                 let t = (s - sb) / (sb - sa);
                 (b.top + (b.top - a.top) * t, b.next + (b.next - a.next) * t)
             }
-            [.., b] => (b.top, b.next),
-            [] => return None,
+            // the rest band says nothing of the stiffening
+            [.., b] if b.omega > 0.0 || omega == 0.0 => (b.top, b.next),
+            _ => return None,
         };
         (top > 0.0 && next > top * (1.0 + 1e-3)).then(|| (top * next).sqrt())
     }
@@ -265,5 +269,44 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The predicted Sturm shift: the geometric middle of the gap, extrapolated linearly in
+    /// Ω² through two rotating bands (closed form here: top 100 + 2 Ω², next 150 + 3 Ω²);
+    /// the last gap itself after one band, except a rest band for a rotating speed (no
+    /// prediction); none outside a sweep that keeps factors. Tolerance 1e-12 relative.
+    #[test]
+    fn count_shift_extrapolates_rotating_bands_and_not_the_rest_band() {
+        let band = |w: f64| SpeedBand {
+            omega: w,
+            top: 100.0 + 2.0 * w * w,
+            next: 150.0 + 3.0 * w * w,
+        };
+        let middle = |w: f64| ((100.0 + 2.0 * w * w) * (150.0 + 3.0 * w * w)).sqrt();
+        let mut memo = SweepMemo::sweep(true);
+        assert!(memo.count_shift(10.0).is_none());
+        memo.push_band(band(0.0));
+        assert!(
+            memo.count_shift(10.0).is_none(),
+            "rest band, rotating speed"
+        );
+        let rest = memo.count_shift(0.0).expect("rest band, rest speed");
+        assert!((rest - middle(0.0)).abs() <= 1e-12 * rest);
+        memo.push_band(band(20.0));
+        let one = memo.count_shift(15.0).expect("a rotating band");
+        assert!(
+            (one - middle(15.0)).abs() <= 0.5 * one,
+            "two bands: 0 and 20"
+        );
+        memo.push_band(band(30.0));
+        for w in [25.0, 10.0] {
+            let got = memo.count_shift(w).expect("two rotating bands");
+            assert!((got - middle(w)).abs() <= 1e-12 * got, "{w}: {got}");
+        }
+        let mut single = SweepMemo::sweep(true);
+        single.push_band(band(30.0));
+        let got = single.count_shift(25.0).expect("one rotating band");
+        assert!((got - middle(30.0)).abs() <= 1e-12 * got);
+        assert!(SweepMemo::default().count_shift(25.0).is_none());
     }
 }

@@ -186,7 +186,8 @@ fn bad_input_is_a_named_error() {
 /// rest speed's kept factor of K and factors A(u₀) once (the cold solve factors K as well);
 /// the slower ones then factorize nothing of their own in the prestress (each frozen factor
 /// is the stiffer K_Ω of a faster speed).
-/// From the second speed on the Sturm count is predicted from the previous speeds' bands and
+/// From the third speed on (a rest band predicts nothing for a rotating speed) the Sturm
+/// count is predicted from the previous speeds' bands and
 /// factorized beside the Lanczos; on a 2-thread pool at least one such count must be the
 /// certificate (`sturm_predicted_used`), and single solves make no prediction.
 #[test]

@@ -18,10 +18,14 @@
 //!   ratio of the last two update norms (a linear contraction with ratio q leaves an error of
 //!   at most q/(1 − q) ‖Δu‖, so a slowly contracting iteration — a stale frozen factor — stops
 //!   no less converged than a fast one; with q ≤ 1/2 this is ‖Δu‖ ≤ tolerance · ‖u‖);
-//!   error ([`FeError::NotConverged`]) after [`PrestressOptions::max_iterations`] updates, or as soon as an update made with a
-//!   fresh factor is not smaller than the one before it (the residual's round-off floor is
-//!   above the tolerance — about 1e-9 relative change on the medium Bo 105 mesh — or the
-//!   iteration diverges).
+//!   error ([`FeError::NotConverged`]) after [`PrestressOptions::max_iterations`] updates, or as
+//!   soon as, after a refactorization, the second update on the new factor is not smaller
+//!   than the first (the residual's round-off floor is above the tolerance — about 1e-9
+//!   relative change on the medium Bo 105 mesh — or the iteration diverges). Ratios are only
+//!   taken between updates on one factor: the last update on a stale factor understates the
+//!   error by up to 1/(1 − q), so the first update on the fresh one may be larger without any
+//!   divergence (on the medium Bo 105 mesh, a 7.6 rad/s prestress frozen on the 53.4 rad/s
+//!   factor was stopped that way).
 //!
 //! A caller may give the start u₀ and the frozen factor F instead
 //! ([`PrestressStart::displacement`], [`PrestressStart::factor`]: in a speed sweep the
@@ -546,17 +550,20 @@ fn iterate_stress_stiffened<'s>(
     let mut borrowed = start.factor;
     let mut owned: Option<ShiftedFactor<'s>> = None;
     let mut stiffened_u = None;
-    // Whether the factor in use was computed at the iterate the next update starts from.
-    let mut fresh = false;
     if borrowed.is_none() {
         let (f0, su) = factor_at(&u)?;
         owned = Some(f0);
         stiffened_u = Some(su);
         factorizations += 1;
-        fresh = true;
     }
     let mut history = Anderson::new(options.acceleration_depth);
+    // The last update's norm, on the factor in use (None right after a refactorization: a
+    // stale factor's updates understate the error by up to 1/(1 − q), so the first fresh
+    // update may well be larger than the last stale one without any divergence).
     let mut previous_update: Option<f64> = None;
+    // Whether the next measured ratio is the first on a factor made at the iterate its
+    // first update started from (after a refactorization).
+    let mut judge_fresh = false;
     let mut change = f64::INFINITY;
     let mut iterations = 0;
     let mut reason = "the iteration budget was used up";
@@ -607,14 +614,17 @@ fn iterate_stress_stiffened<'s>(
         for (x, d) in u.iter_mut().zip(&step) {
             *x += d;
         }
-        if fresh && ratio.is_some_and(|q| q >= 1.0) {
-            // A factor computed at this very iterate (a Picard step) did not shrink the
-            // update: the residual is at its round-off floor, or the iteration diverges.
+        if judge_fresh && ratio.is_some_and(|q| q >= 1.0) {
+            // The second update on a factor computed at the iterate of the first (a Picard
+            // step) did not shrink: the residual is at its round-off floor, or the
+            // iteration diverges.
             reason = "an update with a fresh factor did not shrink: round-off floor of the \
                       residual above the tolerance, or divergence";
             break;
         }
-        fresh = false;
+        if ratio.is_some() {
+            judge_fresh = false;
+        }
         if ratio.is_some_and(|q| q > options.refactor_ratio)
             && factorizations < options.max_factorizations
         {
@@ -626,11 +636,13 @@ fn iterate_stress_stiffened<'s>(
             owned = Some(new_factor);
             stiffened_u = Some(new_stiffened_u);
             factorizations += 1;
-            fresh = true;
-            // The mixing history belongs to the old operator.
+            // The mixing history and the update norms belong to the old operator.
             history.reset();
+            previous_update = None;
+            judge_fresh = true;
+        } else {
+            previous_update = Some(du_norm);
         }
-        previous_update = Some(du_norm);
     }
     Err(FeError::NotConverged {
         matrix: STIFFENED_MATRIX,

@@ -46,11 +46,14 @@ use crate::basis::{MBasis, dot, relative_residual};
 use crate::error::EigenError;
 use crate::factor::{PencilSymbolic, ShiftedFactor};
 use crate::lanczos::{
-    EigenSolution, LanczosOptions, LanczosStats, Wanted, basis_par, checked_basis_size, validate,
-    validate_start,
+    EigenSolution, LanczosOptions, LanczosStart, LanczosStats, Wanted, basis_par,
+    checked_basis_size, validate, validate_start,
 };
 use crate::pencil::SymmetricPencil;
-use crate::sturm::check_band_certified;
+use crate::sturm::{
+    PendingCount, check_band_certified, join_predicted_count, predicted_shift,
+    spawn_predicted_count,
+};
 
 /// The Davidson iterates to [`DAVIDSON_RESIDUAL_MARGIN`] × the tolerance before it returns.
 ///
@@ -99,6 +102,56 @@ pub fn solve_preconditioned<'s>(
     start: Option<MatRef<'_, f64>>,
 ) -> Result<EigenSolution, EigenError> {
     let t_total = Instant::now();
+    let (converged, stats) = run(pencil, symbolic, &preconditioner, options, start)?;
+    drop(preconditioner);
+    certify(pencil, symbolic, converged, stats, options, t_total, None)
+}
+
+/// [`solve_preconditioned`] with a borrowed preconditioner, which the caller keeps (a sweep
+/// over rotor speeds preconditions several speeds with one factor), started from
+/// `start.vectors`; with `start.count_shift` (a shift predicted above the band) K − shift·M
+/// is factorized on a thread of its own while the Davidson iterates, and its inertia is the
+/// Sturm count when it certifies the band ([`crate::sturm::check_band_with_factor`]),
+/// otherwise the usual count is made (beside the caller's factor: two factors at the peak).
+/// `start.keep_factor` is ignored (there is no factor at σ to hand back). The prediction
+/// only decides whether the count overlaps the iterations; the certificate is the same.
+///
+/// Accuracy: the solver stops on the relative residual ‖Kx − λMx‖/(‖K‖_∞‖x‖₂), which for
+/// the lowest modes of a slender structure bounds the eigenvalue loosely (see
+/// [`DAVIDSON_RESIDUAL_MARGIN`]). Started from vectors that are already near the pencil's
+/// (a neighbouring speed's modes), it meets that test after 2-3 block solves, before the
+/// lowest eigenvalues are as accurate as a shift-invert Lanczos's: in a medium-mesh Bo 105
+/// sweep preconditioned this way the first lag at 7.6 rad/s differed from the Lanczos's by
+/// 9.2e-6 (fine mesh: first flap 2.9e-4); with a tolerance ten times smaller, by 5.4e-8.
+/// Ask for the tolerance the eigenvalues need (benches/results/campbell-sweep.md, session
+/// 9).
+pub fn solve_preconditioned_by(
+    pencil: &SymmetricPencil,
+    symbolic: &PencilSymbolic,
+    preconditioner: &ShiftedFactor<'_>,
+    options: &LanczosOptions,
+    start: &LanczosStart<'_>,
+) -> Result<EigenSolution, EigenError> {
+    let t_total = Instant::now();
+    let predicted = predicted_shift(start.count_shift);
+    std::thread::scope(|scope| {
+        let pending = predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift));
+        let run = run(pencil, symbolic, preconditioner, options, start.vectors);
+        let (converged, stats) = run?;
+        certify(
+            pencil, symbolic, converged, stats, options, t_total, pending,
+        )
+    })
+}
+
+/// The checks and the iterations of both entry points: the converged pairs and the counters.
+fn run(
+    pencil: &SymmetricPencil,
+    symbolic: &PencilSymbolic,
+    preconditioner: &ShiftedFactor<'_>,
+    options: &LanczosOptions,
+    start: Option<MatRef<'_, f64>>,
+) -> Result<(Converged, LanczosStats), EigenError> {
     let n = pencil.n();
     validate(options, n)?;
     if options.wanted != Wanted::LowestAbove {
@@ -130,30 +183,64 @@ pub fn solve_preconditioned<'s>(
         stats: LanczosStats::start(ncv, p, 0.0),
     };
     dv.start(start, p)?;
-    let converged = dv.iterate(&preconditioner, options, p)?;
-    drop(preconditioner);
+    let converged = dv.iterate(preconditioner, options, p)?;
+    dv.stats.matvecs += std::mem::take(&mut dv.basis.matvecs);
+    Ok((converged, dv.stats))
+}
+
+/// The Sturm count of the converged band, from −∞ to its top: by the predicted factor in
+/// `pending` when it certifies the band, else a count of its own; then the solution.
+fn certify(
+    pencil: &SymmetricPencil,
+    symbolic: &PencilSymbolic,
+    converged: Converged,
+    mut stats: LanczosStats,
+    options: &LanczosOptions,
+    t_total: Instant,
+    pending: Option<PendingCount<'_, '_>>,
+) -> Result<EigenSolution, EigenError> {
     let ts = Instant::now();
     let top = converged
         .values
         .iter()
         .copied()
         .fold(f64::NEG_INFINITY, f64::max);
-    let (sturm, count) = check_band_certified(
-        symbolic,
-        pencil,
-        f64::NEG_INFINITY,
-        0,
-        top,
-        &converged.values,
-        &converged.estimates,
-        options.shift,
-        options.sturm_relative_margin,
-        &options.sturm_count,
-    )?;
-    dv.stats.sturm_count = count;
-    dv.stats.sturm_seconds = ts.elapsed().as_secs_f64();
-    dv.stats.matvecs += std::mem::take(&mut dv.basis.matvecs);
-    dv.stats.total_seconds = t_total.elapsed().as_secs_f64();
+    let (ready, record) = match pending {
+        Some(handle) => {
+            let (ready, record) = join_predicted_count(
+                handle,
+                pencil,
+                f64::NEG_INFINITY,
+                0,
+                top,
+                &converged.values,
+                &converged.estimates,
+                options.shift,
+                options.sturm_relative_margin,
+            );
+            (ready, Some(record))
+        }
+        None => (None, None),
+    };
+    let (sturm, mut count) = match ready {
+        Some(ready) => ready,
+        None => check_band_certified(
+            symbolic,
+            pencil,
+            f64::NEG_INFINITY,
+            0,
+            top,
+            &converged.values,
+            &converged.estimates,
+            options.shift,
+            options.sturm_relative_margin,
+            &options.sturm_count,
+        )?,
+    };
+    count.predicted = record;
+    stats.sturm_count = count;
+    stats.sturm_seconds = ts.elapsed().as_secs_f64();
+    stats.total_seconds = t_total.elapsed().as_secs_f64();
     let count_below_shift = converged
         .values
         .iter()
@@ -166,7 +253,7 @@ pub fn solve_preconditioned<'s>(
         shift: options.shift,
         count_below_shift,
         sturm,
-        stats: dv.stats,
+        stats,
         factor_stats: symbolic.stats().clone(),
     };
     if options.require_sturm {

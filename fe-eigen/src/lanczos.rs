@@ -27,8 +27,8 @@ use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
 use crate::sturm::{
-    PredictedCount, SturmCheck, SturmCount, SturmCountOptions, check_band_certified,
-    check_band_with_factor, check_interval_certified, next_beyond, sturm_margin,
+    PendingCount, SturmCheck, SturmCount, SturmCountOptions, check_band_certified,
+    check_interval_certified, join_predicted_count, predicted_shift, spawn_predicted_count,
 };
 
 /// Which eigenvalues are wanted relative to the shift σ.
@@ -593,21 +593,11 @@ pub fn solve_pencil_from<'s>(
     // joined at the check. Only beside a kept factor, whose memory budget has two factors at
     // the check anyway; never from inside the rayon pool (a blocked worker could be the one
     // the factorization needs) nor with one thread.
-    let predicted_shift = start.count_shift.filter(|s| {
-        s.is_finite()
-            && start.keep_factor
-            && options.wanted == Wanted::LowestAbove
-            && rayon::current_thread_index().is_none()
-            && rayon::current_num_threads() > 1
-    });
+    let predicted = predicted_shift(start.count_shift)
+        .filter(|_| start.keep_factor && options.wanted == Wanted::LowestAbove);
     std::thread::scope(|scope| {
-        let mut pending = predicted_shift.map(|shift| {
-            scope.spawn(move || {
-                let t = Instant::now();
-                let factor = symbolic.factorize(pencil, shift);
-                (shift, factor, t.elapsed().as_secs_f64())
-            })
-        });
+        let mut pending =
+            predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift));
         let t = Instant::now();
         let factor = symbolic.factorize(pencil, sigma)?;
         let factor_seconds = t.elapsed().as_secs_f64();
@@ -637,10 +627,6 @@ pub fn solve_pencil_from<'s>(
         )
     })
 }
-
-/// A predicted Sturm factorization on its own thread: (shift, factor, seconds).
-type PendingCount<'scope, 's> =
-    std::thread::ScopedJoinHandle<'scope, (f64, Result<ShiftedFactor<'s>, EigenError>, f64)>;
 
 /// The thick-restart iterations of [`solve_pencil_from`] from the start block in `kr` to the
 /// certified solution (the Sturm check with `pending`'s count when it applies).
@@ -705,43 +691,26 @@ fn iterate<'s>(
                 .map(|t| sigma + 1.0 / t)
                 .collect();
             // The predicted count, when one was factorized: its record, and the check when
-            // its inertia certifies the band.
-            let mut record = None;
-            let mut ready = None;
-            if let Some(handle) = pending.take() {
-                let (shift, factor, seconds) = match handle.join() {
-                    Ok(r) => r,
-                    Err(panic) => std::panic::resume_unwind(panic),
-                };
-                ready = factor.as_ref().ok().and_then(|f| {
-                    check_band_with_factor(
-                        f,
+            // its inertia certifies the band (its factor freed before any usual count).
+            let (ready, record) = match pending.take() {
+                Some(handle) => {
+                    let (ready, record) = join_predicted_count(
+                        handle,
                         pencil,
                         sigma,
                         count_below_shift,
                         top,
                         &known,
+                        &estimates,
                         sigma,
                         options.sturm_relative_margin,
-                    )
-                });
-                // freed before any usual count factorizes
-                drop(factor);
-                record = Some(PredictedCount {
-                    shift,
-                    factor_seconds: seconds,
-                    used: ready.is_some(),
-                });
-            }
-            let (sturm, mut count) = match (ready, options.wanted) {
-                (Some(check), _) => {
-                    let mut count = SturmCount::double();
-                    count.double_seconds = record.map_or(0.0, |r| r.factor_seconds);
-                    let margin = sturm_margin(top, sigma, options.sturm_relative_margin, pencil);
-                    (count.next_estimate, count.relative_gap) =
-                        next_beyond(top, 1.0, &estimates, margin, options.sturm_relative_margin);
-                    (check, count)
+                    );
+                    (ready, Some(record))
                 }
+                None => (None, None),
+            };
+            let (sturm, mut count) = match (ready, options.wanted) {
+                (Some(ready), _) => ready,
                 (None, Wanted::LowestAbove) => check_band_certified(
                     symbolic,
                     pencil,

@@ -65,7 +65,7 @@ pub mod pencil;
 pub mod slepc;
 pub mod sturm;
 
-pub use davidson::solve_preconditioned;
+pub use davidson::{solve_preconditioned, solve_preconditioned_by};
 pub use error::EigenError;
 pub use factor::{FactorOptions, FactorScalar, FactorizationBytes, PencilSymbolic, ShiftedFactor};
 pub use lanczos::{

@@ -696,6 +696,82 @@ pub fn check_band_with_factor(
     })
 }
 
+/// A predicted Sturm count's factorization running on its own thread: (shift, factor, seconds).
+pub(crate) type PendingCount<'scope, 's> =
+    std::thread::ScopedJoinHandle<'scope, (f64, Result<ShiftedFactor<'s>, EigenError>, f64)>;
+
+/// Whether a predicted count ([`crate::LanczosStart::count_shift`]) may be factorized on a
+/// thread of its own: a finite shift, never from inside the rayon pool (a blocked worker
+/// could be the one the factorization needs) nor with one rayon thread.
+pub(crate) fn predicted_shift(shift: Option<f64>) -> Option<f64> {
+    shift.filter(|s| {
+        s.is_finite() && rayon::current_thread_index().is_none() && rayon::current_num_threads() > 1
+    })
+}
+
+/// Starts the factorization of K − `shift`·M on a thread of `scope`.
+pub(crate) fn spawn_predicted_count<'scope, 's: 'scope>(
+    scope: &'scope std::thread::Scope<'scope, '_>,
+    symbolic: &'s PencilSymbolic,
+    pencil: &'scope SymmetricPencil,
+    shift: f64,
+) -> PendingCount<'scope, 's> {
+    scope.spawn(move || {
+        let t = Instant::now();
+        let factor = symbolic.factorize(pencil, shift);
+        (shift, factor, t.elapsed().as_secs_f64())
+    })
+}
+
+/// Joins a predicted count and checks the band [`lower_shift`, `top`] with it
+/// ([`check_band_with_factor`]; `estimates` place the next eigenvalue for the record): the
+/// check and its count record when the prediction certifies the band, else `None` (the
+/// caller makes the usual count, after this factor is freed); and the prediction's record.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn join_predicted_count(
+    handle: PendingCount<'_, '_>,
+    pencil: &SymmetricPencil,
+    lower_shift: f64,
+    count_below_lower: usize,
+    top: f64,
+    known: &[f64],
+    estimates: &[f64],
+    sigma: f64,
+    relative_margin: f64,
+) -> (Option<(SturmCheck, SturmCount)>, PredictedCount) {
+    let (shift, factor, seconds) = match handle.join() {
+        Ok(r) => r,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
+    let check = factor.as_ref().ok().and_then(|f| {
+        check_band_with_factor(
+            f,
+            pencil,
+            lower_shift,
+            count_below_lower,
+            top,
+            known,
+            sigma,
+            relative_margin,
+        )
+    });
+    drop(factor);
+    let record = PredictedCount {
+        shift,
+        factor_seconds: seconds,
+        used: check.is_some(),
+    };
+    let ready = check.map(|check| {
+        let mut count = SturmCount::double();
+        count.double_seconds = seconds;
+        let margin = sturm_margin(top, sigma, relative_margin, pencil);
+        (count.next_estimate, count.relative_gap) =
+            next_beyond(top, 1.0, estimates, margin, relative_margin);
+        (check, count)
+    });
+    (ready, record)
+}
+
 /// Checks that no eigenvalue in [`bottom` − margin, `top` + margin) is missing from `known`
 /// (two extra factorizations, f64). Used for eigenvalues nearest a shift inside the spectrum.
 #[allow(clippy::too_many_arguments)]

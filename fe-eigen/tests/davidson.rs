@@ -12,7 +12,10 @@ use common::*;
 
 use fe_eigen::error::EigenError;
 use fe_eigen::lanczos::{LanczosOptions, LanczosStart, Wanted, solve_pencil_from};
-use fe_eigen::{FactorOptions, PencilSymbolic, SymmetricPencil, dense, solve_preconditioned};
+use fe_eigen::{
+    FactorOptions, PencilSymbolic, SymmetricPencil, dense, solve_preconditioned,
+    solve_preconditioned_by,
+};
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
@@ -186,4 +189,63 @@ fn an_unreachable_tolerance_stalls_into_a_named_error() {
         }
         other => panic!("expected NotConverged, got {other:?}"),
     }
+}
+
+/// The borrowing form (`solve_preconditioned_by`, what a sweep uses to precondition several
+/// pencils with one factor) gives the consuming form's modes for two pencils in turn with
+/// the same factor, which the caller still holds; with a predicted count shift in the gap
+/// above the band (the dense reference's (λ_nev + λ_nev+1)/2) that count is the certificate
+/// on a pool of two threads or more (`predicted.used`); with a shift inside the band it is not, and the
+/// usual count certifies instead (with one rayon thread no prediction is made). Reference:
+/// the dense solver; tolerances as `check`.
+#[test]
+fn a_borrowed_preconditioner_serves_several_pencils_and_a_predicted_count() {
+    let (n, seed, nev, p) = (300usize, 11u64, 10usize, 4usize);
+    let k0 = random_spd(n, 3, 0.5, &mut rng(seed));
+    let m = random_spd(n, 2, 1.0, &mut rng(seed + 100));
+    let options = LanczosOptions {
+        n_wanted: nev,
+        block_size: p,
+        ..Default::default()
+    };
+    let p0 = SymmetricPencil::new(k0.as_ref(), m.as_ref()).expect("pencil 0");
+    let symbolic = PencilSymbolic::analyze(&p0, &FactorOptions::default()).expect("analysis");
+    let shared = symbolic.factorize(&p0, 0.0).expect("LDLᵀ of K₀");
+    for surplus in [0.8, 1.1] {
+        let k = random_spd(n, 3, surplus, &mut rng(seed));
+        let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
+        let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+        let gap = 0.5 * (reference.values[nev - 1] + reference.values[nev]);
+        let inside = 0.5 * (reference.values[nev - 3] + reference.values[nev - 2]);
+        for (shift, certifies) in [(gap, true), (inside, false)] {
+            let start = LanczosStart {
+                count_shift: Some(shift),
+                ..Default::default()
+            };
+            let sol = solve_preconditioned_by(&pencil, &symbolic, &shared, &options, &start)
+                .expect("Davidson");
+            check(&reference.values, &sol, &m);
+            // the count's thread is only spawned beside a pool of two threads or more
+            if rayon::current_num_threads() < 2 {
+                assert!(sol.stats.sturm_count.predicted.is_none());
+                continue;
+            }
+            let predicted = sol.stats.sturm_count.predicted.expect("a prediction");
+            assert_eq!(predicted.shift, shift);
+            assert_eq!(predicted.used, certifies, "shift {shift} (gap {gap})");
+            if certifies {
+                assert_eq!(sol.sturm.shift, shift);
+            }
+        }
+        let own = symbolic.factorize(&p0, 0.0).expect("LDLᵀ of K₀ again");
+        let consumed =
+            solve_preconditioned(&pencil, &symbolic, own, &options, None).expect("consuming");
+        check(&reference.values, &consumed, &m);
+    }
+    // the caller's factor is intact: it still solves K₀ x = b
+    let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+    let x = shared.solve(&b).expect("solve");
+    let kx = k0.as_ref() * faer::Col::from_fn(n, |i| x[i]);
+    let err = (0..n).map(|i| (kx[i] - b[i]).abs()).fold(0.0, f64::max);
+    assert!(err < 1e-8, "K₀ x − b = {err:e}");
 }
