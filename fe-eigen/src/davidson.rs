@@ -102,7 +102,7 @@ pub fn solve_preconditioned<'s>(
     start: Option<MatRef<'_, f64>>,
 ) -> Result<EigenSolution, EigenError> {
     let t_total = Instant::now();
-    let (converged, stats) = run(pencil, symbolic, &preconditioner, options, start)?;
+    let (converged, stats) = run(pencil, symbolic, &preconditioner, options, start, false)?;
     drop(preconditioner);
     certify(pencil, symbolic, converged, stats, options, t_total, None)
 }
@@ -116,15 +116,22 @@ pub fn solve_preconditioned<'s>(
 /// `start.keep_factor` is ignored (there is no factor at σ to hand back). The prediction
 /// only decides whether the count overlaps the iterations; the certificate is the same.
 ///
-/// Accuracy: the solver stops on the relative residual ‖Kx − λMx‖/(‖K‖_∞‖x‖₂), which for
-/// the lowest modes of a slender structure bounds the eigenvalue loosely (see
-/// [`DAVIDSON_RESIDUAL_MARGIN`]). Started from vectors that are already near the pencil's
-/// (a neighbouring speed's modes), it meets that test after 2-3 block solves, before the
-/// lowest eigenvalues are as accurate as a shift-invert Lanczos's: in a medium-mesh Bo 105
-/// sweep preconditioned this way the first lag at 7.6 rad/s differed from the Lanczos's by
-/// 9.2e-6 (fine mesh: first flap 2.9e-4); with a tolerance ten times smaller, by 5.4e-8.
-/// Ask for the tolerance the eigenvalues need (benches/results/campbell-sweep.md, session
-/// 9).
+/// A second stopping test, for the warm starts this form is for. Started from vectors
+/// already near the pencil's (a neighbouring speed's modes), the residual test of
+/// [`solve_preconditioned`] is met after 2-3 block solves, before the lowest eigenvalues are
+/// as accurate as a shift-invert Lanczos's: in a medium-mesh Bo 105 sweep preconditioned
+/// this way the first lag at 7.6 rad/s was 9.2e-6 above the Lanczos's (fine mesh: the first
+/// flap 2.9e-4). So a returned pair (λ, x) also has η² = rᵀF⁻¹r / xᵀKx ≤ the tolerance,
+/// r = Kx − λMx. With F = K, η is the relative residual of the shift-invert operator K⁻¹M in
+/// the K inner product, and the relative error of the Rayleigh quotient λ is at most about
+/// η²/δ, δ the relative gap to the nearest other eigenvalue (the quadratic residual bound
+/// of a Rayleigh quotient, for K⁻¹M); with F ≠ K it is off by at most the spread of F⁻¹K's
+/// spectrum. The corrections F⁻¹r it needs are the next block when it fails. With it (in
+/// place of the residual margin, in a scratch build) the same sweeps agreed with the
+/// Lanczos's to 5.1e-8 (medium) and 1.0e-8 (fine); it costs a
+/// block solve of `n_wanted` columns, and one correction block or two (on the fine mesh,
+/// cold at 44.5 rad/s: 14 block solves against 12, which is why [`solve_preconditioned`],
+/// whose cold starts were measured as accurate without it, does not make it).
 pub fn solve_preconditioned_by(
     pencil: &SymmetricPencil,
     symbolic: &PencilSymbolic,
@@ -136,7 +143,14 @@ pub fn solve_preconditioned_by(
     let predicted = predicted_shift(start.count_shift);
     std::thread::scope(|scope| {
         let pending = predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift));
-        let run = run(pencil, symbolic, preconditioner, options, start.vectors);
+        let run = run(
+            pencil,
+            symbolic,
+            preconditioner,
+            options,
+            start.vectors,
+            true,
+        );
         let (converged, stats) = run?;
         certify(
             pencil, symbolic, converged, stats, options, t_total, pending,
@@ -144,13 +158,15 @@ pub fn solve_preconditioned_by(
     })
 }
 
-/// The checks and the iterations of both entry points: the converged pairs and the counters.
+/// The checks and the iterations of both entry points: the converged pairs and the counters;
+/// with `eigenvalue_test`, the returned pairs pass [`energy_residuals`]' test too.
 fn run(
     pencil: &SymmetricPencil,
     symbolic: &PencilSymbolic,
     preconditioner: &ShiftedFactor<'_>,
     options: &LanczosOptions,
     start: Option<MatRef<'_, f64>>,
+    eigenvalue_test: bool,
 ) -> Result<(Converged, LanczosStats), EigenError> {
     let n = pencil.n();
     validate(options, n)?;
@@ -183,7 +199,7 @@ fn run(
         stats: LanczosStats::start(ncv, p, 0.0),
     };
     dv.start(start, p)?;
-    let converged = dv.iterate(preconditioner, options, p)?;
+    let converged = dv.iterate(preconditioner, options, p, eigenvalue_test)?;
     dv.stats.matvecs += std::mem::take(&mut dv.basis.matvecs);
     Ok((converged, dv.stats))
 }
@@ -383,6 +399,7 @@ impl Davidson<'_> {
         preconditioner: &ShiftedFactor<'_>,
         options: &LanczosOptions,
         p: usize,
+        eigenvalue_test: bool,
     ) -> Result<Converged, EigenError> {
         let nev = options.n_wanted;
         let ncv = self.basis.ncv;
@@ -391,6 +408,8 @@ impl Davidson<'_> {
         let target = options.tolerance * DAVIDSON_RESIDUAL_MARGIN;
         let mut best_band = f64::INFINITY;
         let mut stalled = 0;
+        // corrections already solved by the eigenvalue test, to append next
+        let mut energy_block: Option<Mat<f64>> = None;
         loop {
             let m = self.m;
             let hs = Mat::from_fn(m, m, |i, j| 0.5 * (self.h[(i, j)] + self.h[(j, i)]));
@@ -453,12 +472,27 @@ impl Davidson<'_> {
                     true_res.push(relative_residual(xj, kxj, mxj, lambda, knorm));
                 }
                 if true_res.iter().all(|r| *r <= options.tolerance) {
-                    return Ok(Converged {
-                        values,
-                        vectors: xs,
-                        residuals: true_res,
-                        estimates: theta,
-                    });
+                    let bad = if eigenvalue_test {
+                        let (eta2, corrections) =
+                            energy_residuals(self, preconditioner, &xs, &kxs, &mx, &values)?;
+                        let bad: Vec<usize> =
+                            (0..nev).filter(|&j| eta2[j] > options.tolerance).collect();
+                        // the corrections of the pairs that fail it are the next block
+                        energy_block = (!bad.is_empty()).then(|| {
+                            Mat::from_fn(n, bad.len().min(p), |i, c| corrections[(i, bad[c])])
+                        });
+                        bad.len()
+                    } else {
+                        0
+                    };
+                    if bad == 0 {
+                        return Ok(Converged {
+                            values,
+                            vectors: xs,
+                            residuals: true_res,
+                            estimates: theta,
+                        });
+                    }
                 }
             }
             if self.stats.restarts >= options.max_restarts || stalled >= DAVIDSON_STALL_LIMIT {
@@ -473,6 +507,17 @@ impl Davidson<'_> {
                         .map(|&j| residuals[j])
                         .fold(f64::INFINITY, f64::min),
                 });
+            }
+            if let Some(block) = energy_block.take() {
+                if self.m + block.ncols() > ncv {
+                    let k = ((ncv + nev) / 2)
+                        .max(nev + p)
+                        .min(ncv - block.ncols())
+                        .min(self.m);
+                    self.restart(&s, &theta, k);
+                }
+                self.append(block)?;
+                continue;
             }
             // the correction block: the lowest pairs not within the margin, then those above
             // the band
@@ -519,4 +564,38 @@ impl Davidson<'_> {
         );
         out
     }
+}
+
+/// The eigenvalue test of [`solve_preconditioned_by`] for the Ritz pairs (λ_j, x_j) with
+/// K x_j in `kx` and M x_j in `mx`: η_j² = r_jᵀ F⁻¹ r_j / x_jᵀ K x_j, r_j = K x_j − λ_j M x_j,
+/// and the corrections F⁻¹ r_j (one block solve, counted in `dv`'s statistics).
+fn energy_residuals(
+    dv: &mut Davidson<'_>,
+    preconditioner: &ShiftedFactor<'_>,
+    x: &Mat<f64>,
+    kx: &Mat<f64>,
+    mx: &Mat<f64>,
+    values: &[f64],
+) -> Result<(Vec<f64>, Mat<f64>), EigenError> {
+    let (n, q) = (x.nrows(), x.ncols());
+    let r = Mat::from_fn(n, q, |i, j| kx[(i, j)] - values[j] * mx[(i, j)]);
+    let mut t = r.clone();
+    let ts = Instant::now();
+    preconditioner.solve_in_place(t.as_mut())?;
+    dv.stats.solve_seconds += ts.elapsed().as_secs_f64();
+    dv.stats.block_solves += 1;
+    dv.stats.solves += q;
+    let mut eta2 = Vec::with_capacity(q);
+    for j in 0..q {
+        let e =
+            dot(r.col_as_slice(j), t.col_as_slice(j)) / dot(x.col_as_slice(j), kx.col_as_slice(j));
+        if !e.is_finite() {
+            return Err(EigenError::NonFinite {
+                field: format!("Davidson energy residual of Ritz pair {j}"),
+                value: e,
+            });
+        }
+        eta2.push(e.abs());
+    }
+    Ok((eta2, t))
 }

@@ -96,7 +96,8 @@ fn multiple_eigenvalues_are_found_with_a_shifted_preconditioner() {
 }
 
 /// Started from the exact eigenvectors, the first Rayleigh-Ritz step is converged: no block
-/// solve at all, and still the Sturm certificate.
+/// solve at all, and still the Sturm certificate; the borrowing form makes exactly one, its
+/// eigenvalue test's, and no correction after it.
 #[test]
 fn an_exact_start_needs_no_block_solve() {
     let k = random_spd(200, 3, 0.5, &mut rng(9));
@@ -122,6 +123,17 @@ fn an_exact_start_needs_no_block_solve() {
     assert_eq!(sol.stats.block_solves, 0);
     let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
     check(&reference.values, &sol, &m);
+    // the borrowing form adds the eigenvalue test: one block solve, and nothing to correct
+    let factor = symbolic.factorize(&pencil, 0.0).expect("factor");
+    let start = LanczosStart {
+        vectors: Some(first.vectors.as_ref()),
+        ..Default::default()
+    };
+    let warm =
+        solve_preconditioned_by(&pencil, &symbolic, &factor, &options, &start).expect("Davidson");
+    assert_eq!(warm.stats.block_solves, 1);
+    assert_eq!(warm.stats.solves, options.n_wanted);
+    check(&reference.values, &warm, &m);
 }
 
 /// Bad input: the nearest-to-σ selection, a preconditioner of another size, a non-finite
