@@ -50,10 +50,7 @@ use crate::lanczos::{
     checked_basis_size, validate, validate_start,
 };
 use crate::pencil::SymmetricPencil;
-use crate::sturm::{
-    PendingCount, check_band_certified, join_predicted_count, predicted_shift,
-    spawn_predicted_count,
-};
+use crate::sturm::{Band, PendingCount, count_band, predicted_shift, spawn_predicted_count};
 
 /// The Davidson iterates to [`DAVIDSON_RESIDUAL_MARGIN`] × the tolerance before it returns.
 ///
@@ -221,39 +218,16 @@ fn certify(
         .iter()
         .copied()
         .fold(f64::NEG_INFINITY, f64::max);
-    let (ready, record) = match pending {
-        Some(handle) => {
-            let (ready, record) = join_predicted_count(
-                handle,
-                pencil,
-                f64::NEG_INFINITY,
-                0,
-                top,
-                &converged.values,
-                &converged.estimates,
-                options.shift,
-                options.sturm_relative_margin,
-            );
-            (ready, Some(record))
-        }
-        None => (None, None),
+    let band = Band {
+        lower_shift: f64::NEG_INFINITY,
+        count_below_lower: 0,
+        top,
+        known: &converged.values,
+        estimates: &converged.estimates,
+        sigma: options.shift,
+        relative_margin: options.sturm_relative_margin,
     };
-    let (sturm, mut count) = match ready {
-        Some(ready) => ready,
-        None => check_band_certified(
-            symbolic,
-            pencil,
-            f64::NEG_INFINITY,
-            0,
-            top,
-            &converged.values,
-            &converged.estimates,
-            options.shift,
-            options.sturm_relative_margin,
-            &options.sturm_count,
-        )?,
-    };
-    count.predicted = record;
+    let (sturm, count) = count_band(pending, symbolic, pencil, &band, &options.sturm_count)?;
     stats.sturm_count = count;
     stats.sturm_seconds = ts.elapsed().as_secs_f64();
     stats.total_seconds = t_total.elapsed().as_secs_f64();
@@ -508,42 +482,38 @@ impl Davidson<'_> {
                         .fold(f64::INFINITY, f64::min),
                 });
             }
-            if let Some(block) = energy_block.take() {
-                if self.m + block.ncols() > ncv {
-                    let k = ((ncv + nev) / 2)
-                        .max(nev + p)
-                        .min(ncv - block.ncols())
-                        .min(self.m);
-                    self.restart(&s, &theta, k);
+            let block = match energy_block.take() {
+                // the eigenvalue test's corrections, solved already
+                Some(block) => block,
+                None => {
+                    // the correction block: the lowest pairs not within the margin, then
+                    // those above the band
+                    let mut sel: Vec<usize> = unconverged.iter().copied().take(p).collect();
+                    sel.extend(
+                        (nev.min(t)..t)
+                            .filter(|&j| residuals[j] > target)
+                            .take(p - sel.len()),
+                    );
+                    if sel.is_empty() {
+                        // converged on W but not on K applied afresh (drift): correct the band
+                        sel = (0..nev.min(p)).collect();
+                    }
+                    let mut block = Mat::from_fn(n, sel.len(), |i, c| {
+                        let j = sel[c];
+                        kx[(i, j)] - theta[j] * mx[(i, j)]
+                    });
+                    let ts = Instant::now();
+                    preconditioner.solve_in_place(block.as_mut())?;
+                    self.stats.solve_seconds += ts.elapsed().as_secs_f64();
+                    self.stats.block_solves += 1;
+                    self.stats.solves += sel.len();
+                    block
                 }
-                self.append(block)?;
-                continue;
-            }
-            // the correction block: the lowest pairs not within the margin, then those above
-            // the band
-            let mut sel: Vec<usize> = unconverged.iter().copied().take(p).collect();
-            sel.extend(
-                (nev.min(t)..t)
-                    .filter(|&j| residuals[j] > target)
-                    .take(p - sel.len()),
-            );
-            if sel.is_empty() {
-                // converged on W but not on K applied afresh (drift): correct the band
-                sel = (0..nev.min(p)).collect();
-            }
-            let mut block = Mat::from_fn(n, sel.len(), |i, c| {
-                let j = sel[c];
-                kx[(i, j)] - theta[j] * mx[(i, j)]
-            });
-            let ts = Instant::now();
-            preconditioner.solve_in_place(block.as_mut())?;
-            self.stats.solve_seconds += ts.elapsed().as_secs_f64();
-            self.stats.block_solves += 1;
-            self.stats.solves += sel.len();
-            if self.m + sel.len() > ncv {
+            };
+            if self.m + block.ncols() > ncv {
                 let k = ((ncv + nev) / 2)
                     .max(nev + p)
-                    .min(ncv - sel.len())
+                    .min(ncv - block.ncols())
                     .min(self.m);
                 self.restart(&s, &theta, k);
             }

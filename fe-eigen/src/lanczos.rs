@@ -27,8 +27,8 @@ use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
 use crate::sturm::{
-    PendingCount, SturmCheck, SturmCount, SturmCountOptions, check_band_certified,
-    check_interval_certified, join_predicted_count, predicted_shift, spawn_predicted_count,
+    Band, PendingCount, SturmCheck, SturmCount, SturmCountOptions, check_interval_certified,
+    count_band, predicted_shift, spawn_predicted_count,
 };
 
 /// Which eigenvalues are wanted relative to the shift σ.
@@ -692,38 +692,25 @@ fn iterate<'s>(
                 .collect();
             // The predicted count, when one was factorized: its record, and the check when
             // its inertia certifies the band (its factor freed before any usual count).
-            let (ready, record) = match pending.take() {
-                Some(handle) => {
-                    let (ready, record) = join_predicted_count(
-                        handle,
-                        pencil,
-                        sigma,
-                        count_below_shift,
-                        top,
-                        &known,
-                        &estimates,
-                        sigma,
-                        options.sturm_relative_margin,
-                    );
-                    (ready, Some(record))
-                }
-                None => (None, None),
+            let band = Band {
+                lower_shift: sigma,
+                count_below_lower: count_below_shift,
+                top,
+                known: &known,
+                estimates: &estimates,
+                sigma,
+                relative_margin: options.sturm_relative_margin,
             };
-            let (sturm, mut count) = match (ready, options.wanted) {
-                (Some(ready), _) => ready,
-                (None, Wanted::LowestAbove) => check_band_certified(
+            let (sturm, count) = match options.wanted {
+                Wanted::LowestAbove => count_band(
+                    pending.take(),
                     symbolic,
                     pencil,
-                    sigma,
-                    count_below_shift,
-                    top,
-                    &known,
-                    &estimates,
-                    sigma,
-                    options.sturm_relative_margin,
+                    &band,
                     &options.sturm_count,
                 )?,
-                (None, Wanted::Nearest) => check_interval_certified(
+                // (a prediction is only made for the lowest eigenvalues)
+                Wanted::Nearest => check_interval_certified(
                     symbolic,
                     pencil,
                     values.iter().copied().fold(f64::INFINITY, f64::min),
@@ -735,7 +722,6 @@ fn iterate<'s>(
                     &options.sturm_count,
                 )?,
             };
-            count.predicted = record;
             kr.stats.sturm_count = count;
             kr.stats.sturm_seconds += ts.elapsed().as_secs_f64();
             let missing = sturm.count_below.saturating_sub(sturm.found_below);

@@ -11,7 +11,8 @@
 //!   reorthogonalization and convergence on the true residual ‖Kx − λMx‖/(‖K‖‖x‖).
 //! - [`davidson`]: block generalized Davidson preconditioned by the LDLᵀ of a nearby matrix
 //!   (a rotating blade's prestress factor), certified the same way, for pencils whose own
-//!   factorization can be saved.
+//!   factorization can be saved; with a borrowed factor and warm starts (one factor for
+//!   several pencils), an eigenvalue test in the factor's energy norm as well.
 //! - [`sturm`]: the Sturm-sequence check that no eigenvalue in the band was missed.
 //! - [`dense`]: a dense reference solver for small problems.
 //! - [`huge_pages`]: an opt-in global allocator that puts large blocks (the factor) on

@@ -723,21 +723,63 @@ pub(crate) fn spawn_predicted_count<'scope, 's: 'scope>(
     })
 }
 
-/// Joins a predicted count and checks the band [`lower_shift`, `top`] with it
-/// ([`check_band_with_factor`]; `estimates` place the next eigenvalue for the record): the
-/// check and its count record when the prediction certifies the band, else `None` (the
-/// caller makes the usual count, after this factor is freed); and the prediction's record.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn join_predicted_count(
+/// A band to certify by a Sturm count, as [`check_band_certified`] takes it: no eigenvalue in
+/// [`lower_shift`, top + margin) missing, `count_below_lower` of them below `lower_shift`,
+/// `known` the converged eigenvalues, `estimates` every Ritz value (where the next one above
+/// lies), σ the solver's shift.
+pub(crate) struct Band<'a> {
+    pub(crate) lower_shift: f64,
+    pub(crate) count_below_lower: usize,
+    pub(crate) top: f64,
+    pub(crate) known: &'a [f64],
+    pub(crate) estimates: &'a [f64],
+    pub(crate) sigma: f64,
+    pub(crate) relative_margin: f64,
+}
+
+/// The Sturm count of `band`: by the predicted factor of `pending` when its inertia
+/// certifies the band ([`check_band_with_factor`]; that factor is freed first either way),
+/// else [`check_band_certified`] in `options`' precision. The count's record says which, and
+/// what the prediction was ([`SturmCount::predicted`]).
+pub(crate) fn count_band(
+    pending: Option<PendingCount<'_, '_>>,
+    symbolic: &PencilSymbolic,
+    pencil: &SymmetricPencil,
+    band: &Band<'_>,
+    options: &SturmCountOptions,
+) -> Result<(SturmCheck, SturmCount), EigenError> {
+    let (ready, record) = match pending {
+        Some(handle) => {
+            let (ready, record) = join_predicted_count(handle, pencil, band);
+            (ready, Some(record))
+        }
+        None => (None, None),
+    };
+    let (check, mut count) = match ready {
+        Some(ready) => ready,
+        None => check_band_certified(
+            symbolic,
+            pencil,
+            band.lower_shift,
+            band.count_below_lower,
+            band.top,
+            band.known,
+            band.estimates,
+            band.sigma,
+            band.relative_margin,
+            options,
+        )?,
+    };
+    count.predicted = record;
+    Ok((check, count))
+}
+
+/// Joins a predicted count and checks `band` with it: the check and its count record when
+/// the prediction certifies the band, else `None`; and the prediction's record.
+fn join_predicted_count(
     handle: PendingCount<'_, '_>,
     pencil: &SymmetricPencil,
-    lower_shift: f64,
-    count_below_lower: usize,
-    top: f64,
-    known: &[f64],
-    estimates: &[f64],
-    sigma: f64,
-    relative_margin: f64,
+    band: &Band<'_>,
 ) -> (Option<(SturmCheck, SturmCount)>, PredictedCount) {
     let (shift, factor, seconds) = match handle.join() {
         Ok(r) => r,
@@ -747,12 +789,12 @@ pub(crate) fn join_predicted_count(
         check_band_with_factor(
             f,
             pencil,
-            lower_shift,
-            count_below_lower,
-            top,
-            known,
-            sigma,
-            relative_margin,
+            band.lower_shift,
+            band.count_below_lower,
+            band.top,
+            band.known,
+            band.sigma,
+            band.relative_margin,
         )
     });
     drop(factor);
@@ -764,9 +806,9 @@ pub(crate) fn join_predicted_count(
     let ready = check.map(|check| {
         let mut count = SturmCount::double();
         count.double_seconds = seconds;
-        let margin = sturm_margin(top, sigma, relative_margin, pencil);
+        let margin = sturm_margin(band.top, band.sigma, band.relative_margin, pencil);
         (count.next_estimate, count.relative_gap) =
-            next_beyond(top, 1.0, estimates, margin, relative_margin);
+            next_beyond(band.top, 1.0, band.estimates, margin, band.relative_margin);
         (check, count)
     });
     (ready, record)
