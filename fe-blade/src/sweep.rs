@@ -272,7 +272,8 @@ mod tests {
     }
 
     /// The predicted Sturm shift: the geometric middle of the gap, extrapolated linearly in
-    /// Ω² through two rotating bands (closed form here: top 100 + 2 Ω², next 150 + 3 Ω²);
+    /// Ω² through the last two bands, a rest band among them (closed form here: top
+    /// 100 + 2 Ω², next 150 + 3 Ω²);
     /// the last gap itself after one band, except a rest band for a rotating speed (no
     /// prediction); none outside a sweep that keeps factors. Tolerance 1e-12 relative.
     #[test]
@@ -293,11 +294,10 @@ mod tests {
         let rest = memo.count_shift(0.0).expect("rest band, rest speed");
         assert!((rest - middle(0.0)).abs() <= 1e-12 * rest);
         memo.push_band(band(20.0));
-        let one = memo.count_shift(15.0).expect("a rotating band");
-        assert!(
-            (one - middle(15.0)).abs() <= 0.5 * one,
-            "two bands: 0 and 20"
-        );
+        let through_rest = memo
+            .count_shift(15.0)
+            .expect("the rest band and a rotating one");
+        assert!((through_rest - middle(15.0)).abs() <= 1e-12 * through_rest);
         memo.push_band(band(30.0));
         for w in [25.0, 10.0] {
             let got = memo.count_shift(w).expect("two rotating bands");
