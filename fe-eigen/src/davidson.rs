@@ -382,8 +382,10 @@ impl Davidson<'_> {
         let target = options.tolerance * DAVIDSON_RESIDUAL_MARGIN;
         let mut best_band = f64::INFINITY;
         let mut stalled = 0;
-        // corrections already solved by the eigenvalue test, to append next
+        // corrections already solved by the eigenvalue test, to append next, and how many
+        // pairs failed it
         let mut energy_block: Option<Mat<f64>> = None;
+        let mut energy_failed = 0;
         loop {
             let m = self.m;
             let hs = Mat::from_fn(m, m, |i, j| 0.5 * (self.h[(i, j)] + self.h[(j, i)]));
@@ -451,6 +453,7 @@ impl Davidson<'_> {
                             energy_residuals(self, preconditioner, &xs, &kxs, &mx, &values)?;
                         let bad: Vec<usize> =
                             (0..nev).filter(|&j| eta2[j] > options.tolerance).collect();
+                        energy_failed = bad.len();
                         // the corrections of the pairs that fail it are the next block
                         energy_block = (!bad.is_empty()).then(|| {
                             Mat::from_fn(n, bad.len().min(p), |i, c| corrections[(i, bad[c])])
@@ -470,7 +473,11 @@ impl Davidson<'_> {
                 }
             }
             if self.stats.restarts >= options.max_restarts || stalled >= DAVIDSON_STALL_LIMIT {
-                let converged = nev.min(t) - unconverged.len();
+                // (pairs that passed the residual test but not this step's eigenvalue test
+                // are not converged either)
+                let failed_eigenvalue_test = energy_block.as_ref().map_or(0, |_| energy_failed);
+                let converged =
+                    (nev.min(t) - unconverged.len()).saturating_sub(failed_eigenvalue_test);
                 return Err(EigenError::NotConverged {
                     restarts: self.stats.restarts,
                     converged,
