@@ -192,7 +192,10 @@ pub fn markdown(r: &PeerReport) -> String {
         "| status | {} | {ccx_status} |\n| speed ratio ccx / rotorfe (process wall times) | {ratio} | |\n\n",
         if f.sturm_passed { "ok, Sturm check passed" } else { "Sturm check FAILED" }
     ));
-    let phases = t.mesh + t.assembly + t.prestress + t.factorization + t.eigen;
+    let phases = t.mesh + t.assembly + t.analysis - t.build_overlap
+        + t.prestress
+        + t.factorization
+        + t.eigen;
     s.push_str("| rotorfe phase | s | rate |\n|---|---:|---|\n");
     s.push_str(&format!(
         "| section analysis (before the FE model) | {:.3} | |\n",
@@ -203,6 +206,10 @@ pub fn markdown(r: &PeerReport) -> String {
         "| assembly of K and M | {:.3} | {:.0} elements/s |\n",
         t.assembly,
         f.elements as f64 / t.assembly
+    ));
+    s.push_str(&format!(
+        "| ordering and symbolic analysis (beside the assembly; {:.3} s of it overlapped) | {:.3} | |\n",
+        t.build_overlap, t.analysis
     ));
     s.push_str(&format!(
         "| factorization (at σ and for the Sturm check) | {:.3} | nnz(L) = {} |\n",
@@ -331,7 +338,8 @@ mod tests {
             timings: Timings {
                 mesh: 0.1,
                 assembly: 0.5,
-                analysis: 0.0,
+                analysis: 0.05,
+                build_overlap: 0.0,
                 prestress: 0.0,
                 factorization: 0.2,
                 eigen: 0.3,
@@ -457,7 +465,8 @@ mod tests {
             "200 elements/s",
             "4.00 GFLOP/s = 10% of GEMM",
             "2.10 GB/s factor traffic = 21% of the 1-thread streaming sum",
-            "| beam reading of the modes, other | 0.150 |",
+            "| ordering and symbolic analysis (beside the assembly; 0.000 s of it overlapped) | 0.050 |",
+            "| beam reading of the modes, other | 0.100 |",
             "Using up to 2 cpu(s) for spooles.",
             "+1.010%",
             "| ARPACK shift-invert iterations | 4.000 |",

@@ -69,7 +69,7 @@ pub struct MemoryEstimate {
     pub mesh_bytes: u64,
     /// K, M, the assembler's pattern and DOF map, the element materials.
     pub matrices_bytes: u64,
-    /// The symbolic analysis (with the pattern copy it keeps).
+    /// The symbolic analysis (union pattern, position maps, permutation, faer's structure).
     pub analysis_bytes: u64,
     /// The factor L (0 before the symbolic analysis).
     pub factor_bytes: u64,
@@ -95,17 +95,22 @@ fn sat(x: u128) -> u64 {
     u64::try_from(x).unwrap_or(u64::MAX)
 }
 
-/// Bytes the model keeps besides K and M: the assembler's pattern (row indices, column
-/// pointers, node adjacency), the DOF map (an `Option<usize>` per nodal DOF, an index per
-/// equation) and one material per element.
+/// Bytes the model keeps besides K and M: the assembler's pattern (column pointers, node
+/// adjacency and its own copy of the DOF map; no row indices, see
+/// [`fe_core::assembly::SparsityPattern`]), the DOF map (an `Option<usize>` per nodal DOF,
+/// an index per equation) and one material per element.
 fn model_extras(c: &MeshCounts) -> u128 {
     let material = std::mem::size_of::<fe_core::material::ElementMaterial>() as u128;
     let adjacency = (c.matrix_entries / 9).saturating_mul(WORD);
-    c.pattern_bytes()
+    let dof_map = c
+        .nodes
+        .saturating_mul(3 * 16)
+        .saturating_add(c.dofs.saturating_mul(WORD));
+    c.dofs
+        .saturating_mul(WORD)
         .saturating_add(adjacency)
         .saturating_add(c.nodes.saturating_mul(WORD))
-        .saturating_add(c.nodes.saturating_mul(3 * 16))
-        .saturating_add(c.dofs.saturating_mul(WORD))
+        .saturating_add(dof_map.saturating_mul(2))
         .saturating_add(c.elements.saturating_mul(material))
 }
 
@@ -121,7 +126,7 @@ pub enum SolveKind {
 }
 
 impl MemoryEstimate {
-    /// Before meshing, from the divisions: mesh + K + M + the model's pattern copies (a
+    /// Before meshing, from the divisions: mesh + K + M + the model's extras (a
     /// lower bound of the peak; see the module documentation).
     pub fn from_divisions(d: &MeshDivisions) -> Self {
         let c = MeshCounts::from_divisions(d);

@@ -45,7 +45,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use faer::Mat;
-use faer::sparse::SparseColMat;
+use faer::sparse::{SparseColMat, SymbolicSparseColMatRef};
 use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;
 use fe_core::element::MassKind;
@@ -90,6 +90,8 @@ pub struct BladeFeModel {
     mesh_seconds: f64,
     assembly_seconds: f64,
     analysis_seconds: f64,
+    // The part of the assembly and the analysis that ran at the same time.
+    build_overlap_seconds: f64,
     baseline_resident_bytes: Option<u64>,
 }
 
@@ -139,7 +141,7 @@ impl BladeFeModel {
         let mesh = Arc::new(fe_mesh::mesh_blade(&mesh_spec)?);
         let mesh_seconds = t.elapsed().as_secs_f64();
         progress.stage(&format!(
-            "assembling K and M ({} elements)",
+            "assembling K and M ({} elements), ordering and symbolic analysis beside",
             mesh.mesh.n_elements()
         ));
         let t = Instant::now();
@@ -147,16 +149,12 @@ impl BladeFeModel {
         let dofs = DofMap::from_mesh(&mesh.mesh, &["root"])?;
         let shared: Arc<dyn AsRef<fe_mesh::Mesh> + Send + Sync> = mesh.clone();
         let assembler = Assembler::shared(shared, &mats, spec.element_kind(), dofs)?;
-        let stiffness = assembler.assemble_stiffness()?;
-        let mass = assembler.assemble_mass(MassKind::Consistent)?;
-        let assembly_seconds = t.elapsed().as_secs_f64();
-        progress.stage("ordering and symbolic analysis");
-        let t = Instant::now();
-        let symbolic = {
-            let pencil = SymmetricPencil::from_matrices(stiffness.clone(), mass.clone())?;
-            PencilSymbolic::analyze(&pencil, &factor_options(spec))?
-        };
-        let analysis_seconds = t.elapsed().as_secs_f64();
+        let setup_seconds = t.elapsed().as_secs_f64();
+        let (matrices, assembly_seconds, analysis, build_overlap_seconds) =
+            assemble_beside_analysis(&assembler, &factor_options(spec));
+        let (stiffness, mass) = matrices?;
+        let (symbolic, analysis_seconds) = analysis?;
+        let assembly_seconds = setup_seconds + assembly_seconds;
         let stations = SpanStations::from_mesh(&mesh.mesh, blade.root_offset_m);
         Ok(Self {
             blade: blade.clone(),
@@ -171,6 +169,7 @@ impl BladeFeModel {
             mesh_seconds,
             assembly_seconds,
             analysis_seconds,
+            build_overlap_seconds,
             baseline_resident_bytes: None,
         })
     }
@@ -657,6 +656,7 @@ impl BladeFeModel {
             mesh: self.mesh_seconds,
             assembly: self.assembly_seconds,
             analysis: self.analysis_seconds,
+            build_overlap: self.build_overlap_seconds,
             ..Timings::default()
         };
         if omega == 0.0 {
@@ -828,7 +828,8 @@ impl BladeFeModel {
             + eigen_seconds
             + self.mesh_seconds
             + self.assembly_seconds
-            + self.analysis_seconds;
+            + self.analysis_seconds
+            - self.build_overlap_seconds;
         Ok(FeSolution {
             blade: Arc::clone(&self.mesh),
             element_type: self.spec.element.name().to_string(),
@@ -917,6 +918,54 @@ fn empty_matrix() -> Result<SparseColMat<usize, f64>> {
 }
 
 /// The LDLᵀ options of every factorization of the model: METIS nested dissection.
+/// K and M assembled (on the rayon pool) while the ordering and the symbolic analysis of
+/// their pattern run on a thread of their own: METIS and faer's symbolic Cholesky are
+/// sequential, and both need only the assembler's pattern (K and the consistent M share it).
+/// Returns the matrices, the assembly's seconds, the analysis with its seconds, and the
+/// seconds the two ran at the same time.
+#[allow(clippy::type_complexity)]
+fn assemble_beside_analysis(
+    assembler: &Assembler<'static>,
+    options: &FactorOptions,
+) -> (
+    Result<(SparseColMat<usize, f64>, SparseColMat<usize, f64>)>,
+    f64,
+    Result<(PencilSymbolic, f64)>,
+    f64,
+) {
+    let pattern = assembler.pattern();
+    let n = pattern.dim();
+    let t = Instant::now();
+    std::thread::scope(|scope| {
+        let analysis = scope.spawn(|| {
+            let t = Instant::now();
+            let rows = pattern.to_row_idx();
+            let pattern =
+                SymbolicSparseColMatRef::new_checked(n, n, pattern.col_ptr(), None, &rows);
+            let symbolic = PencilSymbolic::analyze_patterns(pattern, pattern, options)?;
+            Ok((symbolic, t.elapsed().as_secs_f64()))
+        });
+        let matrices = assembler.assemble_stiffness().and_then(|k| {
+            let m = assembler.assemble_mass(MassKind::Consistent)?;
+            Ok((k, m))
+        });
+        let assembly_seconds = t.elapsed().as_secs_f64();
+        let analysis = match analysis.join() {
+            Ok(result) => result,
+            Err(panic) => std::panic::resume_unwind(panic),
+        };
+        let wall = t.elapsed().as_secs_f64();
+        let analysis_seconds = analysis.as_ref().map_or(0.0, |(_, s)| *s);
+        let overlap = (assembly_seconds + analysis_seconds - wall).max(0.0);
+        (
+            matrices.map_err(Into::into),
+            assembly_seconds,
+            analysis,
+            overlap,
+        )
+    })
+}
+
 fn factor_options(spec: &FeSpec) -> FactorOptions {
     FactorOptions {
         ordering: Ordering::Metis,

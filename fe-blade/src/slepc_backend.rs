@@ -144,8 +144,9 @@ impl BladeFeModel {
         let wall = t.elapsed().as_secs_f64();
         timings.factorization = sol.times.setup + sol.times.sturm;
         timings.eigen = (wall - timings.factorization).max(0.0);
-        timings.total =
-            timings.mesh + timings.assembly + timings.analysis + timings.prestress + wall;
+        timings.total = timings.mesh + timings.assembly + timings.analysis - timings.build_overlap
+            + timings.prestress
+            + wall;
         let read = read_modes(
             &self.mesh().mesh,
             self.dofs(),

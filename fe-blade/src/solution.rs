@@ -18,9 +18,13 @@ pub struct Timings {
     /// Assembly of K and M (of the model, shared by every speed).
     pub assembly: f64,
     /// Fill-reducing ordering and symbolic analysis (of the model, shared by every speed and
-    /// by the prestress).
+    /// by the prestress). It runs on a thread of its own while K and M are assembled.
     #[serde(default)]
     pub analysis: f64,
+    /// The seconds of `assembly` and `analysis` that ran at the same time (counted once in
+    /// `total`).
+    #[serde(default)]
+    pub build_overlap: f64,
     /// Centrifugal prestress (load, static solve, stress stiffness); 0 when not rotating.
     pub prestress: f64,
     /// Sparse factorization(s).

@@ -11,7 +11,7 @@
 
 use std::sync::Arc;
 
-use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use fe_mesh::Mesh;
 use nalgebra::SVector;
 use rayon::prelude::*;
@@ -26,14 +26,22 @@ use crate::material::{ElementMaterial, Material, validate_frame};
 const CHUNK: usize = 4096;
 
 /// The CSC sparsity pattern shared by all matrices of one model (full symmetric pattern).
+///
+/// Stored as the node graph, not as row indices: the rows of equation column j are the
+/// equations of the free nodes sharing an element with j's node, in node order, so the
+/// column pointers, the node adjacency and the DOF map determine them. The row indices are
+/// written out only where a matrix needs its own ([`Self::to_sparse`]): at the paper's mesh
+/// they are 0.55 GB, against 0.08 GB for the adjacency (nine entries per node pair, one per
+/// component pair, in one).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SparsityPattern {
     n: usize,
+    nnz: usize,
     col_ptr: Vec<usize>,
-    row_idx: Vec<usize>,
     /// Free neighbour nodes of each node, sorted: `adjacency[adj_ptr[J]..adj_ptr[J+1]]`.
     adj_ptr: Vec<usize>,
     adjacency: Vec<usize>,
+    dofs: DofMap,
 }
 
 impl SparsityPattern {
@@ -63,27 +71,30 @@ impl SparsityPattern {
             adj_ptr.push(adjacency.len());
         }
         let n = dofs.n_equations();
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut row_idx = Vec::new();
-        col_ptr.push(0);
-        for j in 0..n {
-            let (node, _) = dofs.node_dof(j);
-            for &i in &adjacency[adj_ptr[node]..adj_ptr[node + 1]] {
-                for c in 0..3 {
-                    if let Some(eq) = dofs.equation(i, c) {
-                        row_idx.push(eq);
-                    }
-                }
-            }
-            col_ptr.push(row_idx.len());
-        }
-        Self {
+        let mut pattern = Self {
             n,
-            col_ptr,
-            row_idx,
+            nnz: 0,
+            col_ptr: Vec::with_capacity(n + 1),
             adj_ptr,
             adjacency,
+            dofs: dofs.clone(),
+        };
+        pattern.col_ptr.push(0);
+        for j in 0..n {
+            let rows = pattern.rows_of_col(j).count();
+            pattern.nnz += rows;
+            pattern.col_ptr.push(pattern.nnz);
         }
+        pattern
+    }
+
+    /// The rows of column `j`, ascending: every equation of the free nodes adjacent to the
+    /// node of equation j.
+    fn rows_of_col(&self, j: usize) -> impl Iterator<Item = usize> + '_ {
+        let (node, _) = self.dofs.node_dof(j);
+        self.adjacency[self.adj_ptr[node]..self.adj_ptr[node + 1]]
+            .iter()
+            .flat_map(move |&i| (0..3).filter_map(move |c| self.dofs.equation(i, c)))
     }
 
     /// Matrix dimension (number of equations).
@@ -93,7 +104,7 @@ impl SparsityPattern {
 
     /// Number of stored entries.
     pub fn nnz(&self) -> usize {
-        self.row_idx.len()
+        self.nnz
     }
 
     /// Column pointers.
@@ -101,9 +112,27 @@ impl SparsityPattern {
         &self.col_ptr
     }
 
-    /// Row indices.
-    pub fn row_idx(&self) -> &[usize] {
-        &self.row_idx
+    /// The row indices, written out (sorted within each column; [`Self::nnz`] of them).
+    pub fn to_row_idx(&self) -> Vec<usize> {
+        let mut row_idx = Vec::with_capacity(self.nnz);
+        for j in 0..self.n {
+            row_idx.extend(self.rows_of_col(j));
+        }
+        row_idx
+    }
+
+    /// Whether `a` is an n × n compact pattern with exactly these columns and rows.
+    pub fn matches(&self, a: SymbolicSparseColMatRef<'_, usize>) -> bool {
+        a.nrows() == self.n
+            && a.ncols() == self.n
+            && a.col_nnz().is_none()
+            && a.col_ptr() == self.col_ptr.as_slice()
+            && (0..self.n).all(|j| {
+                self.rows_of_col(j)
+                    .eq(a.row_idx()[self.col_ptr[j]..self.col_ptr[j + 1]]
+                        .iter()
+                        .copied())
+            })
     }
 
     /// A faer matrix with this pattern and the given values (length [`Self::nnz`]).
@@ -120,7 +149,7 @@ impl SparsityPattern {
             self.n,
             self.col_ptr.clone(),
             None,
-            self.row_idx.clone(),
+            self.to_row_idx(),
         );
         Ok(SparseColMat::new(sym, values))
     }

@@ -344,14 +344,8 @@ fn check_pattern(
     a: &SparseColMat<usize, f64>,
     name: &'static str,
 ) -> Result<(), FeError> {
-    let sym = a.symbolic();
     let p = asm.pattern();
-    if a.nrows() != p.dim()
-        || a.ncols() != p.dim()
-        || sym.col_nnz().is_some()
-        || sym.col_ptr() != p.col_ptr()
-        || sym.row_idx() != p.row_idx()
-    {
+    if !p.matches(a.symbolic()) {
         return Err(FeError::InvalidMesh {
             field: name,
             found: format!(
@@ -628,11 +622,13 @@ fn iterate_stress_stiffened<'s>(
         if ratio.is_some_and(|q| q > options.refactor_ratio)
             && factorizations < options.max_factorizations
         {
-            // Free the old factor before computing the new one (the factor is the largest
-            // object of the iteration; a borrowed one stays with its owner).
-            drop(owned.take());
+            // The old factor's storage serves the new one (the factor is the largest object
+            // of the iteration, never two at once; a borrowed one stays with its owner).
             borrowed = None;
-            let (new_factor, new_stiffened_u) = factor_at(&u)?;
+            let (new_factor, new_stiffened_u) = match owned.take() {
+                Some(old) => symbolic.reusing(old, || factor_at(&u))?,
+                None => factor_at(&u)?,
+            };
             owned = Some(new_factor);
             stiffened_u = Some(new_stiffened_u);
             factorizations += 1;

@@ -100,8 +100,10 @@ pub fn solve_preconditioned<'s>(
 ) -> Result<EigenSolution, EigenError> {
     let t_total = Instant::now();
     let (converged, stats) = run(pencil, symbolic, &preconditioner, options, start, false)?;
-    drop(preconditioner);
-    certify(pencil, symbolic, converged, stats, options, t_total, None)
+    // the preconditioner is released, its storage lent to the count's factorization
+    symbolic.reusing(preconditioner, || {
+        certify(pencil, symbolic, converged, stats, options, t_total, None)
+    })
 }
 
 /// [`solve_preconditioned`] with a borrowed preconditioner, which the caller keeps (a sweep

@@ -65,6 +65,19 @@ pub enum EigenError {
         /// Where the patterns first differ.
         detail: String,
     },
+    /// A sparsity pattern given for analysis is not canonical compressed-column form.
+    #[error(
+        "{matrix}'s sparsity pattern is not canonical in column {col}: {detail}; expected row \
+         indices strictly increasing within each column and below the size"
+    )]
+    NotCanonical {
+        /// "K" or "M".
+        matrix: &'static str,
+        /// The first offending column.
+        col: usize,
+        /// What is wrong there.
+        detail: String,
+    },
     /// K − σM is singular to working precision: σ is (numerically) an eigenvalue.
     #[error(
         "K - sigma*M with sigma = {shift} is singular to working precision: the LDL^T pivot of \

@@ -7,7 +7,7 @@
 //! By Sylvester's law of inertia the number of negative pivots of D equals the number of
 //! eigenvalues of K x = λ M x below σ when M is positive definite (the Sturm-sequence count).
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, Weak};
 use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -143,6 +143,9 @@ pub trait FactorScalar: RealField + Copy + sealed::Sealed {
     fn to_f64(self) -> f64;
     /// Converts a vector of f64 values, reusing the allocation when this scalar is f64.
     fn from_f64_vec(v: Vec<f64>) -> Vec<Self>;
+    /// A spare f64 factor's storage as this scalar's, when this scalar is f64 (else it is
+    /// handed back).
+    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>>;
 }
 
 impl FactorScalar for f64 {
@@ -156,6 +159,9 @@ impl FactorScalar for f64 {
     fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
         v
     }
+    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>> {
+        Ok(v)
+    }
 }
 
 impl FactorScalar for f32 {
@@ -168,6 +174,9 @@ impl FactorScalar for f32 {
     }
     fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
         v.into_iter().map(|x| x as f32).collect()
+    }
+    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>> {
+        Err(v)
     }
 }
 
@@ -194,14 +203,23 @@ pub struct PencilSymbolic {
     // serves both). 32-bit positions halve the maps of large models.
     k_map: Vec<u32>,
     m_map: Option<Vec<u32>>,
-    // The analysed patterns, shared with the pencil (not copied).
-    k_pattern: Arc<CscPattern>,
-    m_pattern: Arc<CscPattern>,
+    // What recognises a pencil's K (resp. M) as the analysed one: its column pointers, with
+    // the map and the union pattern above for the rows of the lower triangle, the only
+    // entries a factorization reads (M's pointers are None with K's pattern). No copy of the
+    // patterns is kept: at the paper mesh one is 0.55 GB. The source patterns themselves,
+    // weakly (holding no rows), for the quick answer when a pencil shares them.
+    k_col_ptr: Vec<usize>,
+    m_col_ptr: Option<Vec<usize>>,
+    k_source: Weak<CscPattern>,
+    m_source: Weak<CscPattern>,
     symbolic: SymbolicCholesky<usize>,
     // perm[new] = old; identity when faer keeps no permutation.
     perm: Vec<usize>,
     stats: FactorStats,
     options: FactorOptions,
+    // The values of a released f64 factor, lent to the next f64 factorization for the span
+    // of [`Self::reusing`] (see there).
+    spare: Mutex<Option<Vec<f64>>>,
 }
 
 fn par_of(parallel: bool) -> Par {
@@ -213,7 +231,8 @@ fn par_of(parallel: bool) -> Par {
 }
 
 fn map_into_union(
-    a: &SymmetricCsc,
+    n: usize,
+    (a_col_ptr, a_row_idx): (&[usize], &[usize]),
     col_ptr: &[usize],
     row_idx: &[usize],
 ) -> Result<Vec<u32>, EigenError> {
@@ -224,11 +243,11 @@ fn map_into_union(
             u32::MAX - 1
         )));
     }
-    let mut map = vec![u32::MAX; a.nnz()];
-    for j in 0..a.n() {
+    let mut map = vec![u32::MAX; a_row_idx.len()];
+    for j in 0..n {
         let urows = &row_idx[col_ptr[j]..col_ptr[j + 1]];
-        let range = a.col_ptr()[j]..a.col_ptr()[j + 1];
-        for (slot, &i) in map[range.clone()].iter_mut().zip(&a.row_idx()[range]) {
+        let range = a_col_ptr[j]..a_col_ptr[j + 1];
+        for (slot, &i) in map[range.clone()].iter_mut().zip(&a_row_idx[range]) {
             if i >= j {
                 let k = urows.binary_search(&i).map_err(|_| {
                     EigenError::Factorization(format!("internal: entry ({i}, {j}) not in union"))
@@ -244,7 +263,49 @@ impl PencilSymbolic {
     /// Symbolic analysis: the lower-triangular union pattern of K and M, the fill-reducing
     /// ordering of `options.ordering`, and faer's symbolic Cholesky (elimination tree, column
     /// counts, supernodes).
+    ///
+    /// The analysis keeps no copy of K's and M's patterns: a pencil given to
+    /// [`Self::factorize`] later is recognised by its column pointers and the rows of its lower
+    /// triangle, the only entries a factorization reads (at once when it shares this pencil's
+    /// patterns).
     pub fn analyze(pencil: &SymmetricPencil, options: &FactorOptions) -> Result<Self, EigenError> {
+        let (k, m) = (pencil.k().pattern(), pencil.m().pattern());
+        let mut symbolic = Self::analyze_shared(
+            pencil.n(),
+            (k.col_ptr(), k.row_idx()),
+            (!Arc::ptr_eq(k, m)).then(|| (m.col_ptr(), m.row_idx())),
+            options,
+        )?;
+        symbolic.k_source = Arc::downgrade(k);
+        symbolic.m_source = Arc::downgrade(m);
+        Ok(symbolic)
+    }
+
+    /// [`Self::analyze`] from the sparsity patterns of K and M alone, for a caller that keeps
+    /// its matrices in faer's form and will make pencils of them later (an FE model analysed
+    /// once at its build): no value is read or copied, and neither matrix is checked for
+    /// symmetry here (the pencils are, when they are made).
+    ///
+    /// Errors: a non-square K, an M of another size, or a pattern that is not compact,
+    /// canonical compressed-column form ([`EigenError::NotCanonical`]).
+    pub fn analyze_patterns(
+        k: SymbolicSparseColMatRef<'_, usize>,
+        m: SymbolicSparseColMatRef<'_, usize>,
+        options: &FactorOptions,
+    ) -> Result<Self, EigenError> {
+        let n = k.nrows();
+        let k = canonical_parts("K", k, n)?;
+        let m = canonical_parts("M", m, n)?;
+        Self::analyze_shared(n, k, (m != k).then_some(m), options)
+    }
+
+    // The analysis of canonical patterns `k` and `m` (None: M has K's pattern) of size n.
+    fn analyze_shared(
+        n: usize,
+        k: (&[usize], &[usize]),
+        m: Option<(&[usize], &[usize])>,
+        options: &FactorOptions,
+    ) -> Result<Self, EigenError> {
         if !(options.pivot_tolerance.is_finite() && options.pivot_tolerance >= 0.0) {
             return Err(EigenError::InvalidOption {
                 field: "FactorOptions::pivot_tolerance",
@@ -252,16 +313,16 @@ impl PencilSymbolic {
                 expected: "a finite number >= 0".into(),
             });
         }
-        let n = pencil.n();
-        let (k, m) = (pencil.k(), pencil.m());
         // Union of the lower triangles, always with the diagonal.
         let mut col_ptr = Vec::with_capacity(n + 1);
         col_ptr.push(0);
-        let mut row_idx = Vec::with_capacity(k.nnz() / 2 + n);
+        let (kc, kr_all) = k;
+        let (mc, mr_all) = m.unwrap_or(k);
+        let mut row_idx = Vec::with_capacity(kr_all.len() / 2 + n);
         let mut diag_pos = Vec::with_capacity(n);
         for j in 0..n {
-            let kr = &k.row_idx()[k.col_ptr()[j]..k.col_ptr()[j + 1]];
-            let mr = &m.row_idx()[m.col_ptr()[j]..m.col_ptr()[j + 1]];
+            let kr = &kr_all[kc[j]..kc[j + 1]];
+            let mr = &mr_all[mc[j]..mc[j + 1]];
             let (mut a, mut b) = (
                 kr.partition_point(|&i| i < j),
                 mr.partition_point(|&i| i < j),
@@ -287,17 +348,16 @@ impl PencilSymbolic {
             }
             col_ptr.push(row_idx.len());
         }
-        let k_map = map_into_union(k, &col_ptr, &row_idx)?;
-        let m_map = if Arc::ptr_eq(k.pattern(), m.pattern()) {
-            None
-        } else {
-            Some(map_into_union(m, &col_ptr, &row_idx)?)
+        let k_map = map_into_union(n, k, &col_ptr, &row_idx)?;
+        let m_map = match m {
+            Some(m) => Some(map_into_union(n, m, &col_ptr, &row_idx)?),
+            None => None,
         };
 
         let t0 = Instant::now();
         let custom: Option<Vec<usize>> = match &options.ordering {
             Ordering::Metis => {
-                let (cp, ri) = k_m_full_ptr(pencil);
+                let (cp, ri) = symmetric_graph(n, &col_ptr, &row_idx);
                 Some(metis_nested_dissection(n, &cp, &ri)?)
             }
             Ordering::Custom(p) => {
@@ -362,20 +422,53 @@ impl PencilSymbolic {
             diag_pos,
             k_map,
             m_map,
-            k_pattern: Arc::clone(k.pattern()),
-            m_pattern: Arc::clone(m.pattern()),
+            k_col_ptr: kc.to_vec(),
+            m_col_ptr: m.map(|(mc, _)| mc.to_vec()),
+            k_source: Weak::new(),
+            m_source: Weak::new(),
             symbolic,
             perm,
             stats,
             options: options.clone(),
+            spare: Mutex::new(None),
         })
+    }
+
+    /// Runs `work` with `released`'s storage lent to the f64 factorizations `work` makes on
+    /// this analysis: the first of them factorizes into those pages instead of fresh ones,
+    /// and whatever `work` did not take is freed when it returns, so memory never holds more
+    /// than it would without the loan. For a factor that is dropped just before another
+    /// factorization of the same analysis: the eigen factor before the Sturm count, a
+    /// preconditioner before its count (both done so here), or a caller's own sequence of
+    /// shifts. Fresh pages cost the kernel's zeroing on first touch.
+    pub fn reusing<R>(&self, released: ShiftedFactor<'_, f64>, work: impl FnOnce() -> R) -> R {
+        self.lend(Some(released.l_values));
+        let out = work();
+        self.lend(None);
+        out
+    }
+
+    fn lend(&self, storage: Option<Vec<f64>>) {
+        let mut spare = self
+            .spare
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        *spare = storage;
+    }
+
+    // The lent storage of `reusing`, when it fits a factor of this analysis.
+    fn take_spare(&self) -> Option<Vec<f64>> {
+        let mut spare = self
+            .spare
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        spare.take().filter(|v| v.len() == self.symbolic.len_val())
     }
 
     /// Bytes this analysis holds: its union pattern, position maps and permutation, faer's
     /// symbolic structure (supernode row indices and pointers, or the simplicial pattern of L
-    /// and the elimination tree) and the analysed K and M patterns it keeps (shared with the
-    /// pencil it was analysed from while that pencil lives; its own once that pencil is gone,
-    /// as in a model that analyses a copy of its matrices).
+    /// and the elimination tree) and the column pointers of the analysed K and M (it keeps no
+    /// copy of their row indices).
     pub fn memory_bytes(&self) -> usize {
         let w = std::mem::size_of::<usize>();
         let own = w * (self.col_ptr.len() + self.row_idx.len() + self.diag_pos.len())
@@ -392,14 +485,8 @@ impl PencilSymbolic {
                 w * (s.col_ptr().len() + s.row_idx().len() + self.n)
             }
         } + 2 * w * self.n;
-        let pattern = |p: &CscPattern| w * (p.col_ptr().len() + p.row_idx().len());
-        let patterns = pattern(&self.k_pattern)
-            + if Arc::ptr_eq(&self.k_pattern, &self.m_pattern) {
-                0
-            } else {
-                pattern(&self.m_pattern)
-            };
-        own + faer + patterns
+        let pointers = w * (self.k_col_ptr.len() + self.m_col_ptr.as_ref().map_or(0, Vec::len));
+        own + faer + pointers
     }
 
     /// Bytes one numeric factorization ([`Self::factorize`]) allocates: the factor's values
@@ -455,27 +542,49 @@ impl PencilSymbolic {
         &self.perm
     }
 
+    // Whether `a` (K or M of a pencil) has the analysed pattern where a factorization reads
+    // it: the same column pointers, and in every column the same split between the upper
+    // and the lower triangle and the same lower rows (the map sends each lower entry to its
+    // union position, whose row is recorded). Upper rows are not compared: the
+    // factorization never reads them, and the pencil's own check ties them to the lower
+    // ones. A pencil sharing the analysed pattern itself passes at once.
     fn check_pattern(
+        &self,
         name: &'static str,
         a: &SymmetricCsc,
-        pattern: &Arc<CscPattern>,
+        source: &Weak<CscPattern>,
+        col_ptr: &[usize],
+        map: &[u32],
     ) -> Result<(), EigenError> {
-        if Arc::ptr_eq(a.pattern(), pattern) {
+        if std::ptr::eq(source.as_ptr(), Arc::as_ptr(a.pattern())) {
             return Ok(());
         }
-        let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
-        if a.col_ptr() != cp || a.row_idx() != ri {
-            let col = (0..a.n())
-                .find(|&j| {
-                    a.col_ptr().get(j + 1) != cp.get(j + 1)
-                        || a.row_idx()[a.col_ptr()[j]..a.col_ptr()[j + 1]]
-                            != ri[cp[j]..cp[j + 1].min(ri.len())]
-                })
-                .unwrap_or(0);
-            return Err(EigenError::PatternMismatch {
+        let mismatch = |col: usize| {
+            Err(EigenError::PatternMismatch {
                 matrix: name,
                 detail: format!("first difference in column {col}"),
-            });
+            })
+        };
+        let (cp, ri) = (a.col_ptr(), a.row_idx());
+        if cp != col_ptr {
+            let col = (0..self.n)
+                .find(|&j| cp.get(j + 1) != col_ptr.get(j + 1))
+                .unwrap_or(0);
+            return mismatch(col);
+        }
+        for j in 0..self.n {
+            let union = self.col_ptr[j]..self.col_ptr[j + 1];
+            for p in cp[j]..cp[j + 1] {
+                let (i, u) = (ri[p], map[p]);
+                let same = if i >= j {
+                    u != u32::MAX && union.contains(&(u as usize)) && self.row_idx[u as usize] == i
+                } else {
+                    u == u32::MAX
+                };
+                if !same {
+                    return mismatch(j);
+                }
+            }
         }
         Ok(())
     }
@@ -517,8 +626,20 @@ impl PencilSymbolic {
                 found: pencil.n(),
             });
         }
-        Self::check_pattern("K", pencil.k(), &self.k_pattern)?;
-        Self::check_pattern("M", pencil.m(), &self.m_pattern)?;
+        self.check_pattern(
+            "K",
+            pencil.k(),
+            &self.k_source,
+            &self.k_col_ptr,
+            &self.k_map,
+        )?;
+        self.check_pattern(
+            "M",
+            pencil.m(),
+            &self.m_source,
+            self.m_col_ptr.as_ref().unwrap_or(&self.k_col_ptr),
+            self.m_map.as_ref().unwrap_or(&self.k_map),
+        )?;
         let t0 = Instant::now();
         let mut values = vec![0.0; self.row_idx.len()];
         for (p, &u) in self.k_map.iter().enumerate() {
@@ -551,7 +672,13 @@ impl PencilSymbolic {
         );
         let par = par_of(self.options.parallel);
         let params: Spec<LdltParams, T> = Default::default();
-        let mut l_values = vec![T::from_f64(0.0); self.symbolic.len_val()];
+        // Lent storage needs no clearing: faer's supernodal kernel zero-fills the values
+        // first, and its simplicial kernel assigns each before reading it. An f32
+        // factorization frees lent f64 storage rather than keep it beside its own factor.
+        let mut l_values = match self.take_spare().map(T::from_spare) {
+            Some(Ok(v)) => v,
+            _ => vec![T::from_f64(0.0); self.symbolic.len_val()],
+        };
         let req = self
             .symbolic
             .factorize_numeric_ldlt_scratch::<T>(par, params);
@@ -611,27 +738,101 @@ impl PencilSymbolic {
 }
 
 // The full (both-triangle) union pattern of K and M, without values, for METIS.
-fn k_m_full_ptr(pencil: &SymmetricPencil) -> (Vec<usize>, Vec<usize>) {
-    let (k, m) = (pencil.k(), pencil.m());
-    let mut col_ptr = Vec::with_capacity(k.n() + 1);
-    col_ptr.push(0);
-    let mut rows = Vec::with_capacity(k.nnz());
-    for j in 0..k.n() {
-        let start = rows.len();
-        rows.extend_from_slice(&k.row_idx()[k.col_ptr()[j]..k.col_ptr()[j + 1]]);
-        rows.extend_from_slice(&m.row_idx()[m.col_ptr()[j]..m.col_ptr()[j + 1]]);
-        rows[start..].sort_unstable();
-        let mut w = start;
-        for r in start..rows.len() {
-            if r == start || rows[r] != rows[w - 1] {
-                rows[w] = rows[r];
-                w += 1;
+// The column pointers and row indices of faer's pattern `a`, checked to be an n × n
+// compact canonical pattern (rows strictly increasing within each column, below n).
+fn canonical_parts<'a>(
+    name: &'static str,
+    a: SymbolicSparseColMatRef<'a, usize>,
+    n: usize,
+) -> Result<(&'a [usize], &'a [usize]), EigenError> {
+    for (field, found) in [
+        (
+            if name == "K" {
+                "K.nrows()"
+            } else {
+                "M.nrows()"
+            },
+            a.nrows(),
+        ),
+        (
+            if name == "K" {
+                "K.ncols()"
+            } else {
+                "M.ncols()"
+            },
+            a.ncols(),
+        ),
+    ] {
+        if found != n {
+            return Err(EigenError::DimensionMismatch {
+                field,
+                expected: n,
+                found,
+            });
+        }
+    }
+    let not_canonical = |col: usize, detail: String| {
+        Err(EigenError::NotCanonical {
+            matrix: name,
+            col,
+            detail,
+        })
+    };
+    if a.col_nnz().is_some() {
+        return not_canonical(
+            0,
+            "per-column counts are given (an uncompressed pattern)".into(),
+        );
+    }
+    let (col_ptr, row_idx) = (a.col_ptr(), a.row_idx());
+    for j in 0..n {
+        let rows = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+        if let Some(w) = rows.windows(2).find(|w| w[0] >= w[1]) {
+            return not_canonical(j, format!("row {} follows row {}", w[1], w[0]));
+        }
+        if let Some(&last) = rows.last()
+            && last >= n
+        {
+            return not_canonical(j, format!("row {last} is out of range 0..{n}"));
+        }
+    }
+    Ok((&col_ptr[..n + 1], &row_idx[..col_ptr[n]]))
+}
+
+// The full symmetric pattern (both triangles, with the diagonal, rows sorted) of the
+// lower-triangular union pattern `col_ptr`/`row_idx` (diagonal first in each column): the
+// graph METIS orders. Column j holds, in this order, the transposed entries (rows < j, met
+// while the columns before j are swept), j itself and the lower rows of column j.
+fn symmetric_graph(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> (Vec<usize>, Vec<usize>) {
+    let mut above = vec![0usize; n];
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            if i > j {
+                above[i] += 1;
             }
         }
-        rows.truncate(w);
-        col_ptr.push(rows.len());
     }
-    (col_ptr, rows)
+    let mut full_ptr = Vec::with_capacity(n + 1);
+    full_ptr.push(0);
+    for j in 0..n {
+        let lower = col_ptr[j + 1] - col_ptr[j];
+        full_ptr.push(full_ptr[j] + above[j] + lower);
+    }
+    let mut rows = vec![0usize; full_ptr[n]];
+    // next free slot of each column's transposed part
+    let mut cursor: Vec<usize> = full_ptr[..n].to_vec();
+    for j in 0..n {
+        let lower = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+        let start = full_ptr[j] + above[j];
+        rows[start..start + lower.len()].copy_from_slice(lower);
+        for &i in lower {
+            if i > j {
+                rows[cursor[i]] = j;
+                cursor[i] += 1;
+            }
+        }
+    }
+    (full_ptr, rows)
 }
 
 // nnz(L), flops, supernode count and kernel name from the symbolic structure.
@@ -799,5 +1000,63 @@ impl ShiftedFactor<'_> {
         let mut x = Mat::from_fn(b.len(), 1, |i, _| b[i]);
         self.solve_in_place(x.as_mut())?;
         Ok(x.col_as_slice(0).to_vec())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    fn laplacian_pencil(n: usize) -> SymmetricPencil {
+        let mut k = Vec::new();
+        for i in 0..n {
+            k.push(Triplet::new(i, i, 2.0));
+            if i + 1 < n {
+                k.push(Triplet::new(i, i + 1, -1.0));
+                k.push(Triplet::new(i + 1, i, -1.0));
+            }
+        }
+        let m: Vec<_> = (0..n).map(|i| Triplet::new(i, i, 1.0)).collect();
+        SymmetricPencil::new(
+            SparseColMat::try_new_from_triplets(n, n, &k)
+                .expect("K")
+                .as_ref(),
+            SparseColMat::try_new_from_triplets(n, n, &m)
+                .expect("M")
+                .as_ref(),
+        )
+        .expect("pencil")
+    }
+
+    // A released factor's storage serves the next f64 factorization inside `reusing` (the
+    // same allocation, the right inertia: eigenvalues 2 − 2cos(kπ/41) of the 1D Laplacian,
+    // 7 of them below 0.35), and nothing is held after it.
+    #[test]
+    fn a_released_factor_lends_its_storage_once() {
+        let pencil = laplacian_pencil(40);
+        let symbolic =
+            PencilSymbolic::analyze(&pencil, &FactorOptions::default()).expect("analysis");
+        let below = |s: f64| {
+            (1..=40)
+                .filter(|&k| 2.0 - 2.0 * (k as f64 * std::f64::consts::PI / 41.0).cos() < s)
+                .count()
+        };
+        let first = symbolic.factorize(&pencil, 0.01).expect("first");
+        assert_eq!(first.inertia().negative, below(0.01));
+        let storage = first.l_values.as_ptr();
+        let (second, third) = symbolic.reusing(first, || {
+            let second = symbolic.factorize(&pencil, 0.35).expect("second");
+            let third = symbolic.factorize(&pencil, 0.35).expect("third");
+            (second, third)
+        });
+        assert_eq!(second.inertia().negative, below(0.35));
+        assert_eq!(below(0.35), 7);
+        assert_eq!(second.l_values.as_ptr(), storage);
+        assert_ne!(third.l_values.as_ptr(), storage);
+        assert_eq!(second.l_values, third.l_values);
+        // an unused loan is freed when the work returns
+        symbolic.reusing(second, || ());
+        assert!(symbolic.spare.lock().expect("lock").is_none());
     }
 }

@@ -681,7 +681,12 @@ fn iterate<'s>(
             let ts = Instant::now();
             let known: Vec<f64> = (0..target).map(|j| cand.values[j]).collect();
             let top = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            let kept = kr.factor.take().filter(|_| start.keep_factor);
+            // The factor at σ, when the caller does not keep it, lends its storage to the
+            // count's factorization.
+            let (kept, released) = match kr.factor.take() {
+                Some(f) if start.keep_factor => (Some(f), None),
+                other => (None, other),
+            };
             // every Ritz value λ = σ + 1/θ: the next one above (below) the band places the
             // count shift in the middle of the gap
             let estimates: Vec<f64> = ritz
@@ -701,14 +706,14 @@ fn iterate<'s>(
                 sigma,
                 relative_margin: options.sturm_relative_margin,
             };
-            let (sturm, count) = match options.wanted {
+            let mut check = || match options.wanted {
                 Wanted::LowestAbove => count_band(
                     pending.take(),
                     symbolic,
                     pencil,
                     &band,
                     &options.sturm_count,
-                )?,
+                ),
                 // (a prediction is only made for the lowest eigenvalues)
                 Wanted::Nearest => check_interval_certified(
                     symbolic,
@@ -720,7 +725,11 @@ fn iterate<'s>(
                     sigma,
                     options.sturm_relative_margin,
                     &options.sturm_count,
-                )?,
+                ),
+            };
+            let (sturm, count) = match released {
+                Some(factor) => symbolic.reusing(factor, check)?,
+                None => check()?,
             };
             kr.stats.sturm_count = count;
             kr.stats.sturm_seconds += ts.elapsed().as_secs_f64();

@@ -11,8 +11,8 @@ use rayon::prelude::*;
 use crate::error::EigenError;
 
 /// A canonical compressed-column sparsity pattern (rows sorted and unique within each
-/// column), shared between matrices that have it: K and M of one FE assembly, and the
-/// symbolic analysis that must recognise it again.
+/// column), shared between matrices that have it: K and M of one FE assembly. A symbolic
+/// analysis made from a pencil knows its patterns weakly, to recognise them at once.
 #[derive(Debug, PartialEq, Eq)]
 pub struct CscPattern {
     col_ptr: Vec<usize>,

@@ -420,3 +420,96 @@ fn split_block_solves_match_the_one_pass_solve() {
         }
     }
 }
+
+// The analysis from the patterns alone (an FE model's build) is the analysis of the pencil:
+// the same ordering and fill, and its factorizations of a pencil made afterwards (patterns
+// of their own, recognised through the analysed column pointers and lower rows) have the
+// inertia of the dense reference, for M with K's pattern and with a pattern of its own
+// (diagonal). Reference: the dense eigenvalues of a random SPD pencil.
+#[test]
+fn analysis_from_patterns_matches_the_analysis_of_the_pencil() {
+    let mut r = rng(11);
+    let n = 90;
+    let k = random_spd(n, 3, 0.5, &mut r);
+    // M on K's pattern: 0.1 K + I (K stores its diagonal)
+    let mut on_k = Vec::new();
+    for j in 0..n {
+        let (rows, vals) = (k.symbolic().row_idx_of_col_raw(j), k.val_of_col(j));
+        for (&i, &v) in rows.iter().zip(vals) {
+            on_k.push((i, j, 0.1 * v + if i == j { 1.0 } else { 0.0 }));
+        }
+    }
+    let m_on_k = from_triplets(n, &on_k);
+    assert_eq!(m_on_k.symbolic().row_idx(), k.symbolic().row_idx());
+    for m in [m_on_k, random_spd(n, 3, 1.0, &mut r), identity(n, 2.0)] {
+        let reference = dense::solve_sparse(k.as_ref(), m.as_ref())
+            .expect("dense")
+            .values;
+        let options = FactorOptions {
+            ordering: Ordering::Metis,
+            ..Default::default()
+        };
+        let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+        let from_pencil = PencilSymbolic::analyze(&pencil, &options).expect("analyze");
+        let from_patterns = PencilSymbolic::analyze_patterns(k.symbolic(), m.symbolic(), &options)
+            .expect("analyze_patterns");
+        assert_eq!(from_patterns.permutation(), from_pencil.permutation());
+        assert_eq!(from_patterns.stats().nnz_l, from_pencil.stats().nnz_l);
+        assert_eq!(
+            from_patterns.stats().nnz_lower,
+            from_pencil.stats().nnz_lower
+        );
+        assert_eq!(from_patterns.memory_bytes(), from_pencil.memory_bytes());
+        let later = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("later pencil");
+        for i in [4, 30, 61] {
+            let sigma = 0.5 * (reference[i] + reference[i + 1]);
+            for sym in [&from_pencil, &from_patterns] {
+                let f = sym.factorize(&later, sigma).expect("factorize");
+                assert_eq!(
+                    f.inertia().negative,
+                    i + 1,
+                    "shift between λ{i} and λ{}",
+                    i + 1
+                );
+            }
+        }
+    }
+}
+
+// A pattern that is not canonical (rows out of order in a column) is refused by name and
+// column, before any analysis.
+#[test]
+fn analysis_from_patterns_refuses_unsorted_rows() {
+    use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+    let (k, m, _) = laplace_1d(6);
+    // column 2 of the tridiagonal K with its rows 1, 2, 3 stored as 3, 2, 1
+    let (cp, ri) = (
+        k.symbolic().col_ptr().to_vec(),
+        k.symbolic().row_idx().to_vec(),
+    );
+    let mut shuffled = ri.clone();
+    shuffled[cp[2]..cp[3]].reverse();
+    let bad = SparseColMat::new(
+        SymbolicSparseColMat::new_unsorted_checked(6, 6, cp, None, shuffled),
+        k.val().to_vec(),
+    );
+    let err = PencilSymbolic::analyze_patterns(bad.symbolic(), m.symbolic(), &Default::default())
+        .expect_err("unsorted rows");
+    assert!(
+        matches!(
+            err,
+            EigenError::NotCanonical {
+                matrix: "K",
+                col: 2,
+                ..
+            }
+        ),
+        "{err}"
+    );
+    // a mass matrix of another size
+    let (_, m7, _) = laplace_1d(7);
+    assert!(matches!(
+        PencilSymbolic::analyze_patterns(k.symbolic(), m7.symbolic(), &Default::default()),
+        Err(EigenError::DimensionMismatch { .. })
+    ));
+}
