@@ -917,7 +917,6 @@ fn empty_matrix() -> Result<SparseColMat<usize, f64>> {
         .map_err(|e| BladeFeError::invalid("empty matrix", format!("{e:?}"), "a 0x0 matrix"))
 }
 
-/// The LDLᵀ options of every factorization of the model: METIS nested dissection.
 /// K and M assembled (on the rayon pool) while the ordering and the symbolic analysis of
 /// their pattern run on a thread of their own: METIS and faer's symbolic Cholesky are
 /// sequential, and both need only the assembler's pattern (K and the consistent M share it).
@@ -966,6 +965,7 @@ fn assemble_beside_analysis(
     })
 }
 
+/// The LDLᵀ options of every factorization of the model: METIS nested dissection.
 fn factor_options(spec: &FeSpec) -> FactorOptions {
     FactorOptions {
         ordering: Ordering::Metis,

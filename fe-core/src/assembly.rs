@@ -31,8 +31,8 @@ const CHUNK: usize = 4096;
 /// equations of the free nodes sharing an element with j's node, in node order, so the
 /// column pointers, the node adjacency and the DOF map determine them. The row indices are
 /// written out only where a matrix needs its own ([`Self::to_sparse`]): at the paper's mesh
-/// they are 0.55 GB, against 0.08 GB for the adjacency (nine entries per node pair, one per
-/// component pair, in one).
+/// they are 0.55 GB, against 0.08 GB for the adjacency (one entry per node pair, where the
+/// rows hold nine) and the DOF map together.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SparsityPattern {
     n: usize,
