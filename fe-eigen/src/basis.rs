@@ -6,6 +6,7 @@
 //! and the preconditioned Davidson ([`crate::davidson`]).
 
 use faer::linalg::matmul::matmul;
+use faer::reborrow::*;
 use faer::{Accum, Mat, Par};
 
 use crate::error::EigenError;
@@ -144,82 +145,95 @@ impl<'p> MBasis<'p> {
     // Cholesky QR applied twice (CholQR2, Yamamoto et al. 2015), with mw = M w: the Gram matrix
     // G = wᵀ(Mw) = RᵀR gives Q = w R⁻¹ and M Q = (M w) R⁻¹ with no further product with M.
     // Stores Q in V[:, dest..dest+q) and M Q in Z, and returns R (q × q, upper triangular).
-    // Returns None, storing nothing, when the block is numerically rank deficient or heavily
-    // cancelled (a column lost more than 1 - 1e-3 of its M-norm in the projections, or G is
-    // not safely positive definite); the caller then uses the column-by-column `qr_into`.
+    // Returns None, with w and mw untouched, when the block is numerically rank deficient or
+    // heavily cancelled (a column lost more than 1 - 1e-3 of its M-norm in the projections, or
+    // G is not safely positive definite); the caller then uses the column-by-column `qr_into`,
+    // which overwrites the columns from `dest` on. No n × q temporaries: the first pass writes into the basis columns [dest, dest + q)
+    // (free until this block is stored), the second into w and mw, whose contents are only
+    // overwritten once both passes have succeeded.
     pub(crate) fn cholesky_qr_into(
         &mut self,
-        w: &Mat<f64>,
-        mw: &Mat<f64>,
+        w: &mut Mat<f64>,
+        mw: &mut Mat<f64>,
         dest: usize,
         before: &[f64],
     ) -> Result<Option<Mat<f64>>, EigenError> {
         let q = w.ncols();
-        let mut x = w.clone();
-        let mut mx = mw.clone();
-        let mut r_total = Mat::<f64>::identity(q, q);
-        for pass in 0..2 {
+        // the upper Cholesky factor of xᵀ(Mx), None when a pass must give up
+        let gram_factor = |x: faer::MatRef<'_, f64>, mx: faer::MatRef<'_, f64>, pass: usize| {
             let mut g = Mat::<f64>::zeros(q, q);
-            matmul(
-                g.as_mut(),
-                Accum::Replace,
-                x.as_ref().transpose(),
-                mx.as_ref(),
-                1.0,
-                self.par,
-            );
+            matmul(g.as_mut(), Accum::Replace, x.transpose(), mx, 1.0, self.par);
             for c in 0..q {
                 let d = g[(c, c)];
                 // First pass: the surviving M-norm against the norm before projection.
                 let floor = if pass == 0 { 1e-3 * before[c] } else { 0.5 };
                 if !(d.is_finite() && d > floor * floor) {
-                    return Ok(None);
+                    return None;
                 }
             }
-            let r = match upper_cholesky(&g) {
-                Some(r) => r,
-                None => return Ok(None),
-            };
-            let r_inv = upper_triangular_inverse(&r);
-            let mut xn = Mat::<f64>::zeros(self.n, q);
-            let mut mxn = Mat::<f64>::zeros(self.n, q);
-            matmul(
-                xn.as_mut(),
-                Accum::Replace,
-                x.as_ref(),
-                r_inv.as_ref(),
-                1.0,
-                self.par,
-            );
-            matmul(
-                mxn.as_mut(),
-                Accum::Replace,
-                mx.as_ref(),
-                r_inv.as_ref(),
-                1.0,
-                self.par,
-            );
-            x = xn;
-            mx = mxn;
-            let mut next = Mat::<f64>::zeros(q, q);
-            matmul(
-                next.as_mut(),
-                Accum::Replace,
-                r.as_ref(),
-                r_total.as_ref(),
-                1.0,
-                Par::Seq,
-            );
-            r_total = next;
-        }
-        self.put_columns(dest, &x, &mx);
+            upper_cholesky(&g)
+        };
+        let Some(r0) = gram_factor(w.as_ref(), mw.as_ref(), 0) else {
+            return Ok(None);
+        };
+        let r0_inv = upper_triangular_inverse(&r0);
+        matmul(
+            self.v.as_mut().subcols_mut(dest, q),
+            Accum::Replace,
+            w.as_ref(),
+            r0_inv.as_ref(),
+            1.0,
+            self.par,
+        );
+        matmul(
+            self.z.as_mut().subcols_mut(dest, q),
+            Accum::Replace,
+            mw.as_ref(),
+            r0_inv.as_ref(),
+            1.0,
+            self.par,
+        );
+        let (x, mx) = (
+            self.v.as_ref().subcols(dest, q),
+            self.z.as_ref().subcols(dest, q),
+        );
+        let Some(r1) = gram_factor(x, mx, 1) else {
+            return Ok(None);
+        };
+        let r1_inv = upper_triangular_inverse(&r1);
+        matmul(
+            w.as_mut(),
+            Accum::Replace,
+            x,
+            r1_inv.as_ref(),
+            1.0,
+            self.par,
+        );
+        matmul(
+            mw.as_mut(),
+            Accum::Replace,
+            mx,
+            r1_inv.as_ref(),
+            1.0,
+            self.par,
+        );
+        let mut r_total = Mat::<f64>::zeros(q, q);
+        matmul(
+            r_total.as_mut(),
+            Accum::Replace,
+            r1.as_ref(),
+            r0.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        self.put_columns(dest, w, mw);
         Ok(Some(r_total))
     }
 
     // M x and the M-norms of the columns of x; a clearly negative xᵀMx proves M indefinite.
     pub(crate) fn m_norms(&mut self, x: &Mat<f64>) -> Result<(Mat<f64>, Vec<f64>), EigenError> {
         let mut mx = Mat::<f64>::zeros(self.n, x.ncols());
-        self.m.mul_mat_unchecked(x, &mut mx);
+        self.m.mul_mat_unchecked(x.as_ref(), mx.as_mut());
         self.matvecs += x.ncols();
         let mut norms = Vec::with_capacity(x.ncols());
         for c in 0..x.ncols() {
@@ -336,12 +350,12 @@ impl<'p> MBasis<'p> {
     /// column-by-column Gram-Schmidt when the block is nearly rank deficient. Returns R.
     pub(crate) fn orthonormalize_into(
         &mut self,
-        w: Mat<f64>,
-        mw: &Mat<f64>,
+        mut w: Mat<f64>,
+        mut mw: Mat<f64>,
         dest: usize,
         before: &[f64],
     ) -> Result<Mat<f64>, EigenError> {
-        match self.cholesky_qr_into(&w, mw, dest, before)? {
+        match self.cholesky_qr_into(&mut w, &mut mw, dest, before)? {
             Some(r) => Ok(r),
             None => self.qr_into(w, dest, before),
         }
@@ -400,27 +414,39 @@ impl<'p> MBasis<'p> {
     }
 
     /// V[:, 0..k) ← V[:, 0..a) S and Z likewise (S is a × k, k ≤ a, orthonormal columns): the
-    /// Ritz vectors of a restart.
+    /// Ritz vectors of a restart. In place, a block of rows at a time (each row of V S needs
+    /// only the same row of V), so that no n × k copy is made; V and Z on two threads when
+    /// the basis products are parallel.
     pub(crate) fn rotate(&mut self, a: usize, s: &Mat<f64>) {
-        let (n, k) = (self.n, s.ncols());
-        let mut vk = Mat::<f64>::zeros(n, k);
-        let mut zk = Mat::<f64>::zeros(n, k);
-        matmul(
-            vk.as_mut(),
-            Accum::Replace,
-            self.v.as_ref().subcols(0, a),
-            s.as_ref(),
-            1.0,
-            self.par,
-        );
-        matmul(
-            zk.as_mut(),
-            Accum::Replace,
-            self.z.as_ref().subcols(0, a),
-            s.as_ref(),
-            1.0,
-            self.par,
-        );
-        self.put_columns(0, &vk, &zk);
+        let k = s.ncols();
+        let rotate_rows = |m: &mut Mat<f64>| {
+            const ROWS: usize = 2048;
+            let n = m.nrows();
+            let mut block = Mat::<f64>::zeros(ROWS.min(n), k);
+            let mut first = 0;
+            while first < n {
+                let rows = ROWS.min(n - first);
+                let mut out = block.as_mut().subrows_mut(0, rows);
+                matmul(
+                    out.rb_mut(),
+                    Accum::Replace,
+                    m.as_ref().submatrix(first, 0, rows, a),
+                    s.as_ref(),
+                    1.0,
+                    Par::Seq,
+                );
+                m.as_mut()
+                    .submatrix_mut(first, 0, rows, k)
+                    .copy_from(out.rb());
+                first += rows;
+            }
+        };
+        let (v, z) = (&mut self.v, &mut self.z);
+        if self.par == Par::Seq {
+            rotate_rows(v);
+            rotate_rows(z);
+        } else {
+            rayon::join(|| rotate_rows(v), || rotate_rows(z));
+        }
     }
 }

@@ -300,7 +300,7 @@ impl Davidson<'_> {
         let n = self.basis.n;
         let vq = Mat::from_fn(n, q, |i, j| self.basis.v[(i, m + j)]);
         let mut kq = Mat::<f64>::zeros(n, q);
-        self.pencil.k().mul_mat_unchecked(&vq, &mut kq);
+        self.pencil.k().mul_mat_unchecked(vq.as_ref(), kq.as_mut());
         self.stats.matvecs += q;
         let mut hq = Mat::<f64>::zeros(m + q, q);
         matmul(
@@ -337,7 +337,7 @@ impl Davidson<'_> {
     fn append(&mut self, mut t: Mat<f64>) -> Result<(), EigenError> {
         let (m, q) = (self.m, t.ncols());
         let (_, mt, before) = self.basis.project_block(m, &mut t)?;
-        self.basis.orthonormalize_into(t, &mt, m, &before)?;
+        self.basis.orthonormalize_into(t, mt, m, &before)?;
         self.extend(m, q);
         Ok(())
     }
@@ -438,7 +438,7 @@ impl Davidson<'_> {
                 // the true residuals, with K applied to the Ritz vectors themselves
                 let xs = Mat::from_fn(n, nev, |i, j| x[(i, j)]);
                 let mut kxs = Mat::<f64>::zeros(n, nev);
-                self.pencil.k().mul_mat_unchecked(&xs, &mut kxs);
+                self.pencil.k().mul_mat_unchecked(xs.as_ref(), kxs.as_mut());
                 self.stats.matvecs += nev;
                 let mut values = Vec::with_capacity(nev);
                 let mut true_res = Vec::with_capacity(nev);

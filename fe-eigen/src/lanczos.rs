@@ -239,7 +239,7 @@ impl Krylov<'_, '_> {
                 self.h[(a + i, a + j)] = s;
             }
         }
-        let r = self.basis.orthonormalize_into(w, &mw, a + p, &before)?;
+        let r = self.basis.orthonormalize_into(w, mw, a + p, &before)?;
         for i in 0..p {
             for j in 0..p {
                 self.h[(a + p + i, a + j)] = r[(i, j)];
@@ -356,11 +356,19 @@ struct Candidates {
 }
 
 // Ritz vectors, Rayleigh quotients and true relative residuals of the given Ritz indices.
-fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candidates {
+// The Ritz vectors are written into `spare` (the previous cycle's candidates, whose storage
+// is reused); M x and K x are formed a block of at most p columns at a time, so that the
+// temporaries stay the size of one block step's.
+fn true_residuals(
+    kr: &mut Krylov<'_, '_>,
+    ritz: &Ritz,
+    idx: &[usize],
+    spare: Option<Mat<f64>>,
+) -> Candidates {
     let (a, n, t) = (kr.a, kr.n, idx.len());
     let st = Mat::from_fn(a, t, |i, j| ritz.s[(i, idx[j])]);
-    let mut x = Mat::<f64>::zeros(n, t);
-    let mut mx = Mat::<f64>::zeros(n, t);
+    let mut x = spare.unwrap_or_else(Mat::new);
+    x.resize_with(n, t, |_, _| 0.0);
     matmul(
         x.as_mut(),
         Accum::Replace,
@@ -369,25 +377,36 @@ fn true_residuals(kr: &mut Krylov<'_, '_>, ritz: &Ritz, idx: &[usize]) -> Candid
         1.0,
         kr.par,
     );
-    matmul(
-        mx.as_mut(),
-        Accum::Replace,
-        kr.basis.z.as_ref().subcols(0, a),
-        st.as_ref(),
-        1.0,
-        kr.par,
-    );
-    let mut kx = Mat::<f64>::zeros(n, t);
-    kr.pencil.k().mul_mat_unchecked(&x, &mut kx);
-    kr.stats.matvecs += t;
+    let group = kr.p.clamp(1, t.max(1));
+    let mut mx = Mat::<f64>::zeros(n, group);
+    let mut kx = Mat::<f64>::zeros(n, group);
     let knorm = kr.pencil.k_norm().max(f64::MIN_POSITIVE);
     let mut values = Vec::with_capacity(t);
     let mut residuals = Vec::with_capacity(t);
-    for j in 0..t {
-        let (xj, kxj, mxj) = (x.col_as_slice(j), kx.col_as_slice(j), mx.col_as_slice(j));
-        let lambda = dot(xj, kxj) / dot(xj, mxj);
-        values.push(lambda);
-        residuals.push(relative_residual(xj, kxj, mxj, lambda, knorm));
+    for j0 in (0..t).step_by(group) {
+        let w = group.min(t - j0);
+        matmul(
+            mx.as_mut().subcols_mut(0, w),
+            Accum::Replace,
+            kr.basis.z.as_ref().subcols(0, a),
+            st.as_ref().subcols(j0, w),
+            1.0,
+            kr.par,
+        );
+        kr.pencil
+            .k()
+            .mul_mat_unchecked(x.as_ref().subcols(j0, w), kx.as_mut().subcols_mut(0, w));
+        kr.stats.matvecs += w;
+        for j in 0..w {
+            let (xj, kxj, mxj) = (
+                x.col_as_slice(j0 + j),
+                kx.col_as_slice(j),
+                mx.col_as_slice(j),
+            );
+            let lambda = dot(xj, kxj) / dot(xj, mxj);
+            values.push(lambda);
+            residuals.push(relative_residual(xj, kxj, mxj, lambda, knorm));
+        }
     }
     Candidates {
         values,
@@ -645,6 +664,8 @@ fn iterate<'s>(
     let sigma = options.shift;
     let mut target = nev;
     let mut best_unconverged;
+    // the previous cycle's candidate vectors: their storage holds the next cycle's
+    let mut spare: Option<Mat<f64>> = None;
     let mut converged_count;
     loop {
         while kr.a + 2 * kr.p <= kr.ncv {
@@ -652,7 +673,7 @@ fn iterate<'s>(
         }
         let ritz = rayleigh_ritz(&kr.h, kr.a, options.wanted)?;
         let t_idx: Vec<usize> = ritz.order.iter().copied().take(target.min(kr.a)).collect();
-        let cand = true_residuals(kr, &ritz, &t_idx);
+        let cand = true_residuals(kr, &ritz, &t_idx, spare.take());
         let is_ok = |j: usize| {
             cand.residuals[j] <= options.tolerance
                 && (options.wanted == Wanted::Nearest || ritz.theta[t_idx[j]] > 0.0)
@@ -756,6 +777,7 @@ fn iterate<'s>(
                     kr.stats.restarts += 1;
                     target += missing;
                     kr.restart(&ritz.s, &ritz.theta, &t_idx, true)?;
+                    spare = Some(cand.vectors);
                     continue;
                 }
             }
@@ -794,5 +816,6 @@ fn iterate<'s>(
             .min(kr.a);
         let keep: Vec<usize> = ritz.order.iter().copied().take(k).collect();
         kr.restart(&ritz.s, &ritz.theta, &keep, false)?;
+        spare = Some(cand.vectors);
     }
 }

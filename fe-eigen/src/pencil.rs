@@ -4,8 +4,8 @@
 
 use std::sync::Arc;
 
-use faer::Mat;
 use faer::sparse::{SparseColMat, SparseColMatRef};
+use faer::{Mat, MatMut, MatRef};
 use rayon::prelude::*;
 
 use crate::error::EigenError;
@@ -280,62 +280,72 @@ impl SymmetricCsc {
                 found: y.ncols(),
             });
         }
-        self.mul_mat_unchecked(x, y);
+        self.mul_mat_unchecked(x.as_ref(), y.as_mut());
         Ok(())
     }
 
-    pub(crate) fn mul_mat_unchecked(&self, x: &Mat<f64>, y: &mut Mat<f64>) {
+    /// Y = A X without the dimension checks (X and Y views of n rows and equal column
+    /// counts, rows contiguous within each column).
+    ///
+    /// One pass over the matrix per eight columns: X is copied row-major, so that the entries
+    /// each stored value multiplies are contiguous, and each chunk of rows accumulates its
+    /// rows of Y in registers and writes them into Y's columns (no row-major copy of Y). Each
+    /// y_ic is summed over column i's stored entries in their stored order, whatever the
+    /// column count and the thread count.
+    pub(crate) fn mul_mat_unchecked(&self, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
         let q = x.ncols();
-        if q == 1 {
-            self.mul_slice_unchecked(x.col_as_slice(0), y.col_as_slice_mut(0));
+        if q == 0 {
             return;
         }
-        // One pass over the matrix for all q columns: x is copied row-major so that the q
-        // entries each stored value multiplies are contiguous, and y is produced row-major.
+        let column = |c: usize| {
+            x.col(c)
+                .try_as_col_major()
+                .expect("mul_mat: X's columns are contiguous")
+                .as_slice()
+        };
+        if q == 1 {
+            let y0 = y
+                .col_mut(0)
+                .try_as_col_major_mut()
+                .expect("mul_mat: Y's columns are contiguous")
+                .as_slice_mut();
+            self.mul_slice_unchecked(column(0), y0);
+            return;
+        }
         let n = self.n;
         let mut xt = vec![0.0; n * q];
-        for c in 0..q {
-            for (i, &v) in x.col_as_slice(c).iter().enumerate() {
-                xt[i * q + c] = v;
-            }
-        }
-        const CHUNK: usize = 2048;
-        let mut yt = vec![0.0; n * q];
-        yt.par_chunks_mut(CHUNK * q)
+        xt.par_chunks_mut(ROW_CHUNK * q)
             .enumerate()
-            .for_each(|(chunk, ys)| {
-                let base = chunk * CHUNK;
-                for (k, yi) in ys.chunks_mut(q).enumerate() {
-                    let i = base + k;
-                    let range = self.pattern.col_ptr[i]..self.pattern.col_ptr[i + 1];
-                    // four columns at a time in registers, then the rest
-                    let mut c0 = 0;
-                    while c0 + 4 <= q {
-                        let mut acc = [0.0f64; 4];
-                        for p in range.clone() {
-                            let a = self.values[p];
-                            let xj = &xt[self.pattern.row_idx[p] * q + c0..][..4];
-                            for (s, &xv) in acc.iter_mut().zip(xj) {
-                                *s += a * xv;
-                            }
-                        }
-                        yi[c0..c0 + 4].copy_from_slice(&acc);
-                        c0 += 4;
-                    }
-                    for c in c0..q {
-                        let mut s = 0.0;
-                        for p in range.clone() {
-                            s += self.values[p] * xt[self.pattern.row_idx[p] * q + c];
-                        }
-                        yi[c] = s;
+            .for_each(|(chunk, rows)| {
+                let base = chunk * ROW_CHUNK;
+                for c in 0..q {
+                    let col = &column(c)[base..];
+                    for (k, row) in rows.chunks_mut(q).enumerate() {
+                        row[c] = col[k];
                     }
                 }
             });
-        for c in 0..q {
-            for (i, dst) in y.col_as_slice_mut(c).iter_mut().enumerate() {
-                *dst = yt[i * q + c];
+        let rows_times = |first: usize, mut out: MatMut<'_, f64>| {
+            for k in 0..out.nrows() {
+                let range = self.pattern.col_ptr[first + k]..self.pattern.col_ptr[first + k + 1];
+                let (vals, rows) = (&self.values[range.clone()], &self.pattern.row_idx[range]);
+                let mut c0 = 0;
+                while c0 < q {
+                    let width = match q - c0 {
+                        w if w >= 8 => 8,
+                        w if w >= 4 => 4,
+                        _ => 1,
+                    };
+                    match width {
+                        8 => store(&mut out, k, c0, gather_row::<8>(vals, rows, &xt, q, c0)),
+                        4 => store(&mut out, k, c0, gather_row::<4>(vals, rows, &xt, q, c0)),
+                        _ => store(&mut out, k, c0, gather_row::<1>(vals, rows, &xt, q, c0)),
+                    }
+                    c0 += width;
+                }
             }
-        }
+        };
+        for_row_chunks(y, 0, &rows_times);
     }
 
     /// y = A x for one vector held in slices (both of length n).
@@ -379,6 +389,56 @@ impl SymmetricCsc {
             })
             .fold(0.0, f64::max)
     }
+}
+
+/// Rows per task of the sparse products.
+const ROW_CHUNK: usize = 2048;
+
+/// Σ_p a_p X[r_p, c0..c0 + W] over the stored entries (values `vals`, rows `rows`) of one
+/// column, with X row-major in `xt` (q entries per row), accumulated in registers.
+#[inline(always)]
+fn gather_row<const W: usize>(
+    vals: &[f64],
+    rows: &[usize],
+    xt: &[f64],
+    q: usize,
+    c0: usize,
+) -> [f64; W] {
+    let mut acc = [0.0f64; W];
+    for (&a, &r) in vals.iter().zip(rows) {
+        let xr = &xt[r * q + c0..][..W];
+        for (s, &xv) in acc.iter_mut().zip(xr) {
+            *s += a * xv;
+        }
+    }
+    acc
+}
+
+/// Writes `acc` into row `k`, columns c0.., of `out`.
+#[inline(always)]
+fn store<const W: usize>(out: &mut MatMut<'_, f64>, k: usize, c0: usize, acc: [f64; W]) {
+    for (w, v) in acc.into_iter().enumerate() {
+        out[(k, c0 + w)] = v;
+    }
+}
+
+/// Calls `f(first_row, rows)` on chunks of at most [`ROW_CHUNK`] rows of `y`, in parallel
+/// (rayon halves the rows until a chunk is that small).
+fn for_row_chunks<F>(y: MatMut<'_, f64>, first: usize, f: &F)
+where
+    F: Fn(usize, MatMut<'_, f64>) + Sync,
+{
+    let rows = y.nrows();
+    if rows <= ROW_CHUNK {
+        f(first, y);
+        return;
+    }
+    let mid = (rows / 2).div_ceil(ROW_CHUNK) * ROW_CHUNK;
+    let (top, bottom) = y.split_at_row_mut(mid);
+    rayon::join(
+        || for_row_chunks(top, first, f),
+        || for_row_chunks(bottom, first + mid, f),
+    );
 }
 
 /// The symmetric pencil (K, M) of the generalized eigenproblem K x = λ M x, validated once and
@@ -656,7 +716,8 @@ mod tests {
         );
     }
 
-    // The one-pass multi-column product against one product per column (the reference).
+    // The multi-column product (one pass per eight columns, on views too) against one
+    // product per column (the reference): equal to the bit, the sums run in the same order.
     #[test]
     fn block_product_matches_column_products() {
         let n = 5000;
@@ -672,14 +733,26 @@ mod tests {
             }
         }
         let a = csc(n, &entries).expect("symmetric");
-        let x = Mat::from_fn(n, 5, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
-        let mut y = Mat::<f64>::zeros(n, 5);
-        a.mul_mat(&x, &mut y).expect("sizes");
-        for j in 0..5 {
-            let mut yj = vec![0.0; n];
-            a.mul_slice(x.col_as_slice(j), &mut yj).expect("sizes");
-            for i in 0..n {
-                assert_eq!(y[(i, j)], yj[i], "({i}, {j})");
+        // every register width (8, 4, 1) and their mixes, and row chunks split across threads
+        for q in [2usize, 3, 4, 5, 8, 9, 13, 20] {
+            let x = Mat::from_fn(n, q, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+            let mut y = Mat::<f64>::zeros(n, q);
+            a.mul_mat(&x, &mut y).expect("sizes");
+            // a view of some columns of a wider X into some columns of a wider Y
+            let mut wide = Mat::<f64>::zeros(n, q + 2);
+            a.mul_mat_unchecked(
+                x.as_ref().subcols(1, q - 1),
+                wide.as_mut().subcols_mut(2, q - 1),
+            );
+            for j in 0..q {
+                let mut yj = vec![0.0; n];
+                a.mul_slice(x.col_as_slice(j), &mut yj).expect("sizes");
+                for i in 0..n {
+                    assert_eq!(y[(i, j)], yj[i], "q = {q}: ({i}, {j})");
+                    if j >= 1 {
+                        assert_eq!(wide[(i, j + 1)], yj[i], "view, q = {q}: ({i}, {j})");
+                    }
+                }
             }
         }
     }
