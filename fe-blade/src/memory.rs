@@ -14,12 +14,12 @@
 //!   [`fe_eigen::basis_size`]) and, rotating, the prestress matrices (M_Ω, the stiffened
 //!   pencil, K_σ and K_Ω). The peak is the largest of the phases:
 //!   - eigen: model + L + V + Z + max(factorization transients + the Ritz candidates at
-//!     the Sturm check, the block-step temporaries + solve workspace). The Sturm phase is
-//!     counted as an f64 factorization in the freed eigen factor's place: the default f32
-//!     count (`fe_eigen::sturm`) needs less (half the factor, an f32 workspace, the values
-//!     in f64 and f32, a few power-iteration vectors), but falls back to the f64
-//!     factorization automatically when its certificate fails, and the estimate must hold
-//!     then too;
+//!     the Sturm check, the block-step or Ritz-vector temporaries + solve workspace). The
+//!     Sturm phase is counted as an f64 factorization in the freed eigen factor's place:
+//!     the default f32 count (`fe_eigen::sturm`) needs less (half the factor, an f32
+//!     workspace, the values in f64 and f32, a few power-iteration vectors), but falls back
+//!     to the f64 factorization automatically when its certificate fails, and the estimate
+//!     must hold then too;
 //!   - prestress (rotating): model + M_Ω + (K + K_σ, M_Ω) pencil + factorization peak;
 //!   - rotating matrices (rotating): model + M_Ω + K_σ + K_Ω.
 //!
@@ -184,12 +184,13 @@ impl MemoryEstimate {
         // At the Sturm check: a fresh f64 factorization beside the basis and the candidates X
         // (the f32 count's own need is smaller; this is its f64 fallback's).
         let sturm = transients.saturating_add(n.saturating_mul(t).saturating_mul(WORD));
-        // In a block step: W, MW, the CholQR2 copies and the row-major product buffers
-        // (eight n × p blocks) and faer's solve workspace.
-        let step = n
-            .saturating_mul(p)
-            .saturating_mul(8 * WORD)
-            .saturating_add(symbolic.solve_workspace_bytes(p as usize) as u128);
+        // In a block step: W, MW and the sparse product's row-major copy of X (three n × p
+        // blocks) with faer's solve workspace; at a cycle's end the Ritz vectors X (n × t)
+        // with their M X, K X and that copy (three n × p blocks); whichever is larger.
+        let step = n.saturating_mul(p).saturating_mul(3 * WORD).saturating_add(
+            (symbolic.solve_workspace_bytes(p as usize) as u128)
+                .max(n.saturating_mul(t).saturating_mul(WORD)),
+        );
         let with_pencil = match kind {
             // M's pattern is dropped as a duplicate of K's.
             SolveKind::Consuming => model.saturating_sub(c.pattern_bytes()),
