@@ -414,39 +414,40 @@ impl<'p> MBasis<'p> {
     }
 
     /// V[:, 0..k) ← V[:, 0..a) S and Z likewise (S is a × k, k ≤ a, orthonormal columns): the
-    /// Ritz vectors of a restart. In place, a block of rows at a time (each row of V S needs
-    /// only the same row of V), so that no n × k copy is made; V and Z on two threads when
+    /// Ritz vectors of a restart, in place ([`rotate_in_place`]); V and Z on two threads when
     /// the basis products are parallel.
     pub(crate) fn rotate(&mut self, a: usize, s: &Mat<f64>) {
-        let k = s.ncols();
-        let rotate_rows = |m: &mut Mat<f64>| {
-            const ROWS: usize = 2048;
-            let n = m.nrows();
-            let mut block = Mat::<f64>::zeros(ROWS.min(n), k);
-            let mut first = 0;
-            while first < n {
-                let rows = ROWS.min(n - first);
-                let mut out = block.as_mut().subrows_mut(0, rows);
-                matmul(
-                    out.rb_mut(),
-                    Accum::Replace,
-                    m.as_ref().submatrix(first, 0, rows, a),
-                    s.as_ref(),
-                    1.0,
-                    Par::Seq,
-                );
-                m.as_mut()
-                    .submatrix_mut(first, 0, rows, k)
-                    .copy_from(out.rb());
-                first += rows;
-            }
-        };
         let (v, z) = (&mut self.v, &mut self.z);
         if self.par == Par::Seq {
-            rotate_rows(v);
-            rotate_rows(z);
+            rotate_in_place(v, a, s);
+            rotate_in_place(z, a, s);
         } else {
-            rayon::join(|| rotate_rows(v), || rotate_rows(z));
+            rayon::join(|| rotate_in_place(v, a, s), || rotate_in_place(z, a, s));
         }
+    }
+}
+
+/// X[:, 0..k) ← X[:, 0..a) S for S of a × k, k ≤ a, in place: a block of 2048 rows at a time
+/// (each row of X S needs only the same row of X), so that no n × k copy is made.
+pub(crate) fn rotate_in_place(x: &mut Mat<f64>, a: usize, s: &Mat<f64>) {
+    const ROWS: usize = 2048;
+    let (n, k) = (x.nrows(), s.ncols());
+    let mut block = Mat::<f64>::zeros(ROWS.min(n), k);
+    let mut first = 0;
+    while first < n {
+        let rows = ROWS.min(n - first);
+        let mut out = block.as_mut().subrows_mut(0, rows);
+        matmul(
+            out.rb_mut(),
+            Accum::Replace,
+            x.as_ref().submatrix(first, 0, rows, a),
+            s.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        x.as_mut()
+            .submatrix_mut(first, 0, rows, k)
+            .copy_from(out.rb());
+        first += rows;
     }
 }

@@ -344,23 +344,10 @@ impl Davidson<'_> {
 
     // Keeps the lowest k Ritz vectors: V ← V S_k, Z, W likewise, H = diag(θ_k).
     fn restart(&mut self, s: &Mat<f64>, theta: &[f64], k: usize) {
-        let (n, m) = (self.basis.n, self.m);
+        let m = self.m;
         let sk = Mat::from_fn(m, k, |i, j| s[(i, j)]);
         self.basis.rotate(m, &sk);
-        let mut wk = Mat::<f64>::zeros(n, k);
-        matmul(
-            wk.as_mut(),
-            Accum::Replace,
-            self.w.as_ref().subcols(0, m),
-            sk.as_ref(),
-            1.0,
-            self.par,
-        );
-        for j in 0..k {
-            self.w
-                .col_as_slice_mut(j)
-                .copy_from_slice(wk.col_as_slice(j));
-        }
+        crate::basis::rotate_in_place(&mut self.w, m, &sk);
         self.h.fill(0.0);
         for (j, t) in theta.iter().take(k).enumerate() {
             self.h[(j, j)] = *t;
