@@ -96,9 +96,8 @@ fn sat(x: u128) -> u64 {
 }
 
 /// Bytes the model keeps besides K and M: the assembler's pattern (column pointers, node
-/// adjacency and its own copy of the DOF map; no row indices, see
-/// [`fe_core::assembly::SparsityPattern`]), the DOF map (an `Option<usize>` per nodal DOF,
-/// an index per equation) and one material per element.
+/// adjacency and the DOF map, an `Option<usize>` per nodal DOF and an index per equation; no
+/// row indices, see [`fe_core::assembly::SparsityPattern`]) and one material per element.
 fn model_extras(c: &MeshCounts) -> u128 {
     let material = std::mem::size_of::<fe_core::material::ElementMaterial>() as u128;
     let adjacency = (c.matrix_entries / 9).saturating_mul(WORD);
@@ -110,7 +109,7 @@ fn model_extras(c: &MeshCounts) -> u128 {
         .saturating_mul(WORD)
         .saturating_add(adjacency)
         .saturating_add(c.nodes.saturating_mul(WORD))
-        .saturating_add(dof_map.saturating_mul(2))
+        .saturating_add(dof_map)
         .saturating_add(c.elements.saturating_mul(material))
 }
 

@@ -45,8 +45,13 @@ pub struct SparsityPattern {
 }
 
 impl SparsityPattern {
-    /// The pattern of `mesh` over the equations of `dofs`.
+    /// The pattern of `mesh` over the equations of `dofs` (a copy of which it keeps).
     pub fn new(mesh: &Mesh, dofs: &DofMap) -> Self {
+        Self::with_dofs(mesh, dofs.clone())
+    }
+
+    /// [`Self::new`], taking the DOF map.
+    fn with_dofs(mesh: &Mesh, dofs: DofMap) -> Self {
         let n_nodes = mesh.n_nodes();
         let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n_nodes];
         for el in &mesh.elements {
@@ -77,7 +82,7 @@ impl SparsityPattern {
             col_ptr: Vec::with_capacity(n + 1),
             adj_ptr,
             adjacency,
-            dofs: dofs.clone(),
+            dofs,
         };
         pattern.col_ptr.push(0);
         for j in 0..n {
@@ -105,6 +110,11 @@ impl SparsityPattern {
     /// Number of stored entries.
     pub fn nnz(&self) -> usize {
         self.nnz
+    }
+
+    /// The DOF map whose equations the pattern's rows and columns are.
+    pub fn dofs(&self) -> &DofMap {
+        &self.dofs
     }
 
     /// Column pointers.
@@ -155,13 +165,8 @@ impl SparsityPattern {
     }
 
     /// Adds the element matrix `ke` of an element with nodes `nodes` into `values`.
-    pub fn scatter(
-        &self,
-        dofs: &DofMap,
-        nodes: &[usize; 8],
-        ke: &ElementMatrix,
-        values: &mut [f64],
-    ) {
+    pub fn scatter(&self, nodes: &[usize; 8], ke: &ElementMatrix, values: &mut [f64]) {
+        let dofs = &self.dofs;
         for (a, &nj) in nodes.iter().enumerate() {
             if dofs.is_clamped(nj) {
                 continue;
@@ -230,7 +235,7 @@ impl std::ops::Deref for MeshHandle<'_> {
 pub struct Assembler<'m> {
     mesh: MeshHandle<'m>,
     kind: ElementKind,
-    dofs: DofMap,
+    /// With the DOF map it is built on ([`Self::dofs`]).
     pattern: SparsityPattern,
     materials: Vec<ElementMaterial>,
 }
@@ -316,11 +321,10 @@ impl<'m> Assembler<'m> {
                 ElementMaterial::new(m, &mesh.element_frames[e])
             })
             .collect::<Result<Vec<_>, FeError>>()?;
-        let pattern = SparsityPattern::new(mesh, &dofs);
+        let pattern = SparsityPattern::with_dofs(mesh, dofs);
         Ok(Self {
             mesh: handle,
             kind,
-            dofs,
             pattern,
             materials: element_materials,
         })
@@ -338,7 +342,7 @@ impl<'m> Assembler<'m> {
 
     /// The DOF map.
     pub fn dofs(&self) -> &DofMap {
-        &self.dofs
+        self.pattern.dofs()
     }
 
     /// The shared sparsity pattern.
@@ -374,7 +378,7 @@ impl<'m> Assembler<'m> {
                 .collect::<Result<Vec<_>, FeError>>()?;
             for (e, ke) in (start..end).zip(mats.iter()) {
                 self.pattern
-                    .scatter(&self.dofs, &self.mesh.elements[e], ke, &mut values);
+                    .scatter(&self.mesh.elements[e], ke, &mut values);
             }
             start = end;
         }
@@ -397,7 +401,7 @@ impl<'m> Assembler<'m> {
         F: Fn(usize) -> Result<SVector<f64, 24>, FeError> + Sync,
     {
         let ne = self.mesh.n_elements();
-        let mut out = vec![0.0; self.dofs.n_equations()];
+        let mut out = vec![0.0; self.dofs().n_equations()];
         let mut start = 0;
         while start < ne {
             let end = (start + CHUNK).min(ne);
@@ -408,7 +412,7 @@ impl<'m> Assembler<'m> {
             for (e, fe) in (start..end).zip(vecs.iter()) {
                 for (a, &node) in self.mesh.elements[e].iter().enumerate() {
                     for c in 0..3 {
-                        if let Some(eq) = self.dofs.equation(node, c) {
+                        if let Some(eq) = self.dofs().equation(node, c) {
                             out[eq] += fe[3 * a + c];
                         }
                     }

@@ -745,24 +745,8 @@ fn canonical_parts<'a>(
     a: SymbolicSparseColMatRef<'a, usize>,
     n: usize,
 ) -> Result<(&'a [usize], &'a [usize]), EigenError> {
-    for (field, found) in [
-        (
-            if name == "K" {
-                "K.nrows()"
-            } else {
-                "M.nrows()"
-            },
-            a.nrows(),
-        ),
-        (
-            if name == "K" {
-                "K.ncols()"
-            } else {
-                "M.ncols()"
-            },
-            a.ncols(),
-        ),
-    ] {
+    let (nrows_field, ncols_field) = crate::pencil::dimension_fields(name);
+    for (field, found) in [(nrows_field, a.nrows()), (ncols_field, a.ncols())] {
         if found != n {
             return Err(EigenError::DimensionMismatch {
                 field,

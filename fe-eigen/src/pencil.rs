@@ -100,16 +100,7 @@ impl SymmetricCsc {
         a: SparseColMatRef<'_, usize, f64>,
         n: usize,
     ) -> Result<Self, EigenError> {
-        let nrows_field = if name == "K" {
-            "K.nrows()"
-        } else {
-            "M.nrows()"
-        };
-        let ncols_field = if name == "K" {
-            "K.ncols()"
-        } else {
-            "M.ncols()"
-        };
+        let (nrows_field, ncols_field) = dimension_fields(name);
         if a.nrows() != n {
             return Err(EigenError::DimensionMismatch {
                 field: nrows_field,
@@ -331,17 +322,15 @@ impl SymmetricCsc {
                 let (vals, rows) = (&self.values[range.clone()], &self.pattern.row_idx[range]);
                 let mut c0 = 0;
                 while c0 < q {
-                    let width = match q - c0 {
-                        w if w >= 8 => 8,
-                        w if w >= 4 => 4,
-                        _ => 1,
-                    };
-                    match width {
-                        8 => store(&mut out, k, c0, gather_row::<8>(vals, rows, &xt, q, c0)),
-                        4 => store(&mut out, k, c0, gather_row::<4>(vals, rows, &xt, q, c0)),
+                    c0 += match q - c0 {
+                        w if w >= 8 => {
+                            store(&mut out, k, c0, gather_row::<8>(vals, rows, &xt, q, c0))
+                        }
+                        w if w >= 4 => {
+                            store(&mut out, k, c0, gather_row::<4>(vals, rows, &xt, q, c0))
+                        }
                         _ => store(&mut out, k, c0, gather_row::<1>(vals, rows, &xt, q, c0)),
-                    }
-                    c0 += width;
+                    };
                 }
             }
         };
@@ -391,6 +380,15 @@ impl SymmetricCsc {
     }
 }
 
+/// The fields a dimension error of matrix `name` ("K" or "M") names.
+pub(crate) fn dimension_fields(name: &str) -> (&'static str, &'static str) {
+    if name == "K" {
+        ("K.nrows()", "K.ncols()")
+    } else {
+        ("M.nrows()", "M.ncols()")
+    }
+}
+
 /// Rows per task of the sparse products.
 const ROW_CHUNK: usize = 2048;
 
@@ -414,12 +412,13 @@ fn gather_row<const W: usize>(
     acc
 }
 
-/// Writes `acc` into row `k`, columns c0.., of `out`.
+/// Writes `acc` into row `k`, columns c0.., of `out`; returns the columns written.
 #[inline(always)]
-fn store<const W: usize>(out: &mut MatMut<'_, f64>, k: usize, c0: usize, acc: [f64; W]) {
+fn store<const W: usize>(out: &mut MatMut<'_, f64>, k: usize, c0: usize, acc: [f64; W]) -> usize {
     for (w, v) in acc.into_iter().enumerate() {
         out[(k, c0 + w)] = v;
     }
+    W
 }
 
 /// Calls `f(first_row, rows)` on chunks of at most [`ROW_CHUNK`] rows of `y`, in parallel
