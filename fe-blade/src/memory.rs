@@ -234,9 +234,10 @@ impl MemoryEstimate {
     /// coexists with the Sturm check's factorization and with the next prestress (and any
     /// refactorization of it), the vectors with everything, so all of it adds to the peak of
     /// every phase. With the kept factor the sweep also predicts each speed's Sturm count and
-    /// factorizes it beside the eigen factorization (`fe_eigen::LanczosStart::count_shift`):
-    /// one more factorization's transients ([`Self::factorization_workspace_bytes`]) at that
-    /// moment, counted here too. So are the two matrices such a sweep keeps for all its
+    /// factorizes it beside the eigen factorization (`fe_eigen::LanczosStart::count_shift`),
+    /// or beside the Lanczos iterations at a shift they place
+    /// (`fe_eigen::LanczosStart::early_count`): one more factorization's transients
+    /// ([`Self::factorization_workspace_bytes`]) at that moment, counted here too. So are the two matrices such a sweep keeps for all its
     /// speeds, M_Ω with the unit centrifugal load and the eigen pencils' validated M (each
     /// values and a pattern; counted in full at every phase, an overestimate of the
     /// prestress phase, which counted its own M_Ω already).

@@ -751,6 +751,9 @@ impl BladeFeModel {
             vectors: start.map(|x| x.as_ref()),
             keep_factor: memo.keep_factor,
             count_shift: memo.count_shift(omega),
+            // Where no shift is predicted (the rest speed, the first rotating one), the
+            // Lanczos places its own; the kept factor's budget holds the second factor.
+            early_count: memo.keep_factor,
         };
         let (mut sol, factor, method) = match preconditioner {
             Some(f) => {
@@ -1000,6 +1003,7 @@ fn solver_report(sol: &EigenSolution, method: &str) -> SolverReport {
         sturm_estimate_seconds: sol.stats.sturm_count.estimate_seconds,
         sturm_double_seconds: sol.stats.sturm_count.double_seconds,
         sturm_predicted_shift: sol.stats.sturm_count.predicted.map(|p| p.shift),
+        sturm_predicted_early: sol.stats.sturm_count.predicted.is_some_and(|p| p.early),
         sturm_predicted_used: sol.stats.sturm_count.predicted.is_some_and(|p| p.used),
         sturm_predicted_seconds: sol
             .stats

@@ -201,6 +201,7 @@ impl BladeFeModel {
                 sturm_estimate_seconds: 0.0,
                 sturm_double_seconds: sol.times.sturm,
                 sturm_predicted_shift: None,
+                sturm_predicted_early: false,
                 sturm_predicted_used: false,
                 sturm_predicted_seconds: 0.0,
                 factor_flops: 0.0,

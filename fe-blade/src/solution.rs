@@ -123,9 +123,14 @@ pub struct SolverReport {
     /// Seconds of the f64 factorization (part of `sturm_seconds`).
     pub sturm_double_seconds: f64,
     /// The predicted Sturm shift a sweep factorized beside the Lanczos iterations (None: no
-    /// prediction, as in single solves; `fe_eigen::LanczosStart::count_shift`).
+    /// prediction, as in single solves): extrapolated from the previous speeds' bands
+    /// (`fe_eigen::LanczosStart::count_shift`) or, where they predict nothing, placed by the
+    /// Lanczos itself (`sturm_predicted_early`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sturm_predicted_shift: Option<f64>,
+    /// Whether the Lanczos placed that shift itself, once the error intervals of the band's
+    /// top and the next Ritz value separated (`fe_eigen::LanczosStart::early_count`).
+    pub sturm_predicted_early: bool,
     /// Whether that factorization's inertia was the count (false: the usual count was made).
     pub sturm_predicted_used: bool,
     /// Seconds of the predicted factorization (on its own thread, concurrent with the

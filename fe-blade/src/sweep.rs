@@ -13,7 +13,9 @@
 //! * the Lanczos start: combinations of the previous speed's eigenvectors;
 //! * the Sturm count: a shift predicted from the last two speeds' bands
 //!   (`SweepMemo::count_shift`), factorized beside the eigen solve
-//!   ([`fe_eigen::LanczosStart::count_shift`]).
+//!   ([`fe_eigen::LanczosStart::count_shift`]); at the speeds without a prediction, a shift
+//!   the Lanczos places itself once its band's edge is known, factorized beside the
+//!   remaining iterations ([`fe_eigen::LanczosStart::early_count`]).
 //!
 //! When it keeps factors (the memory estimate with them fits the limit) it also holds what
 //! does not change with the speed, built at the first speed that needs it: the centrifugal

@@ -189,7 +189,9 @@ fn bad_input_is_a_named_error() {
 /// From the third speed on (a rest band predicts nothing for a rotating speed) the Sturm
 /// count is predicted from the previous speeds' bands and
 /// factorized beside the Lanczos; on a 2-thread pool at least one such count must be the
-/// certificate (`sturm_predicted_used`), and single solves make no prediction.
+/// certificate (`sturm_predicted_used`), the rest speed's (solved first, nothing to
+/// extrapolate from) must be the shift its Lanczos placed itself
+/// (`sturm_predicted_early`), and single solves make no prediction.
 #[test]
 fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
     let b = blade();
@@ -257,6 +259,11 @@ fn a_sweep_reusing_factors_and_eigenvectors_equals_single_speed_solves() {
         assert!(
             predicted > 0,
             "no predicted Sturm count was the certificate"
+        );
+        let rest = &sweep[0].solver;
+        assert!(
+            rest.sturm_predicted_early && rest.sturm_predicted_used,
+            "rest speed: {rest:?}"
         );
     }
 }

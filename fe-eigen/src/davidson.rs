@@ -141,7 +141,8 @@ pub fn solve_preconditioned_by(
     let t_total = Instant::now();
     let predicted = predicted_shift(start.count_shift);
     std::thread::scope(|scope| {
-        let pending = predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift));
+        let pending =
+            predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift, false));
         let run = run(
             pencil,
             symbolic,

@@ -134,7 +134,7 @@ mod sealed {
 /// [`crate::sturm`]).
 ///
 /// K − σM is always formed in f64 and rounded once per entry to the factor's scalar.
-pub trait FactorScalar: RealField + Copy + sealed::Sealed {
+pub trait FactorScalar: RealField + Copy + Send + Sync + sealed::Sealed {
     /// "double" or "single", for reports.
     const NAME: &'static str;
     /// Rounds an f64 to this scalar (round to nearest).
@@ -220,6 +220,25 @@ pub struct PencilSymbolic {
     // The values of a released f64 factor, lent to the next f64 factorization for the span
     // of [`Self::reusing`] (see there).
     spare: Mutex<Option<Vec<f64>>>,
+}
+
+/// A new zeroed block for a factor's values, its pages first written by every thread of
+/// `par`. A zeroed allocation this large is fresh memory whose pages the kernel clears at
+/// their first write, and faer's supernodal kernel zero-fills the values on the calling thread
+/// alone, so on this 2-core box (which clears fresh pages at about 1 GB/s) the first
+/// factorization of the fine mesh's 0.9 GB factor spent about a second in one thread's page
+/// faults; touched here in 4 MiB chunks by all threads first, its own zero-fill runs over
+/// mapped pages.
+fn fresh_values<T: FactorScalar>(len: usize, par: Par) -> Vec<T> {
+    use rayon::prelude::*;
+    let mut values = vec![T::from_f64(0.0); len];
+    if let Par::Rayon(_) = par {
+        let chunk = (4 << 20) / std::mem::size_of::<T>().max(1);
+        values
+            .par_chunks_mut(chunk)
+            .for_each(|c| c.fill(T::from_f64(0.0)));
+    }
+    values
 }
 
 fn par_of(parallel: bool) -> Par {
@@ -677,7 +696,7 @@ impl PencilSymbolic {
         // factorization frees lent f64 storage rather than keep it beside its own factor.
         let mut l_values = match self.take_spare().map(T::from_spare) {
             Some(Ok(v)) => v,
-            _ => vec![T::from_f64(0.0); self.symbolic.len_val()],
+            _ => fresh_values(self.symbolic.len_val(), par),
         };
         let req = self
             .symbolic

@@ -15,6 +15,12 @@
 //! count ([`crate::sturm`]) checks that no eigenvalue in the band was missed; when it fails the
 //! converged vectors are locked and the search is resumed from a fresh random block
 //! (this recovers copies of eigenvalues whose multiplicity exceeds the block size).
+//!
+//! The count's factorization may run on a second thread beside the iterations, at a shift
+//! the caller predicts ([`LanczosStart::count_shift`], a sweep's extrapolation) or at one the
+//! iteration places itself once the error intervals of the band's top and the next Ritz
+//! value have separated ([`LanczosStart::early_count`]). Either is used only when its inertia
+//! certifies the converged band; otherwise the usual count is made.
 
 use std::time::Instant;
 
@@ -27,8 +33,9 @@ use crate::error::EigenError;
 use crate::factor::{FactorOptions, FactorStats, PencilSymbolic, ShiftedFactor};
 use crate::pencil::SymmetricPencil;
 use crate::sturm::{
-    Band, PendingCount, SturmCheck, SturmCount, SturmCountOptions, check_interval_certified,
-    count_band, predicted_shift, spawn_predicted_count,
+    Band, PendingCount, RitzBound, SturmCheck, SturmCount, SturmCountOptions,
+    check_interval_certified, count_band, counts_beside_iterations, predicted_shift,
+    separating_shift, spawn_predicted_count,
 };
 
 /// Which eigenvalues are wanted relative to the shift σ.
@@ -248,6 +255,36 @@ impl Krylov<'_, '_> {
         }
         self.a += p;
         Ok(())
+    }
+
+    /// The Sturm shift separating the `nev`-th Ritz value of the current basis from the next
+    /// one ([`separating_shift`]; the lowest eigenvalues above σ), their bounds the norms of
+    /// B s, B = H[a..a+p, 0..a] the coupling of the basis to the next block; `None` while the
+    /// basis has no more than `nev` vectors or the intervals overlap.
+    fn separating_shift(&self, nev: usize, sigma: f64) -> Result<Option<f64>, EigenError> {
+        let (a, p) = (self.a, self.p);
+        if a <= nev || a + p > self.ncv {
+            return Ok(None);
+        }
+        let ritz = rayleigh_ritz(&self.h, a, Wanted::LowestAbove)?;
+        let bound = |i: usize| {
+            let beta = (a..a + p)
+                .map(|row| {
+                    let r: f64 = (0..a).map(|c| self.h[(row, c)] * ritz.s[(c, i)]).sum();
+                    r * r
+                })
+                .sum::<f64>()
+                .sqrt();
+            RitzBound {
+                theta: ritz.theta[i],
+                beta,
+            }
+        };
+        Ok(separating_shift(
+            sigma,
+            bound(ritz.order[nev - 1]),
+            bound(ritz.order[nev]),
+        ))
     }
 
     fn grow(&mut self, ncv: usize) {
@@ -587,6 +624,19 @@ pub struct LanczosStart<'a> {
     /// `keep_factor`, for [`Wanted::Nearest`] (an interval needs two counts), from inside the
     /// rayon pool, and with one rayon thread.
     pub count_shift: Option<f64>,
+    /// Without a `count_shift`: let the iteration place the count's shift and factorize it on
+    /// a second thread while the Lanczos goes on. After each block step the Ritz values of
+    /// the projected matrix are bounded by the block residual (|θ − θ*| ≤ ‖B s‖ for the
+    /// coupling block B to the next block); once the error intervals of the `n_wanted`-th and
+    /// the next Ritz value lie on either side of the middle of their gap, that middle is the
+    /// shift. Its count is used as a predicted one is (only when it certifies the converged
+    /// band), so the certificate does not change, only when the count's factorization runs.
+    /// Without `keep_factor` this holds a second factor beside the Lanczos' own during the
+    /// remaining iterations (the usual count reuses the released factor's storage after
+    /// them), so enable it where the memory allows that. The same restrictions as
+    /// `count_shift`: the lowest eigenvalues only, not from inside the rayon pool, not with
+    /// one rayon thread.
+    pub early_count: bool,
 }
 
 /// [`solve_pencil`] from `start`: the solution, and the factor of K − σM when
@@ -614,9 +664,16 @@ pub fn solve_pencil_from<'s>(
     // the factorization needs) nor with one thread.
     let predicted = predicted_shift(start.count_shift)
         .filter(|_| start.keep_factor && options.wanted == Wanted::LowestAbove);
+    // The iteration's own prediction, when the caller gave none (placed after a block step).
+    let early = predicted.is_none()
+        && start.early_count
+        && options.wanted == Wanted::LowestAbove
+        && counts_beside_iterations();
     std::thread::scope(|scope| {
         let mut pending =
-            predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift));
+            predicted.map(|shift| spawn_predicted_count(scope, symbolic, pencil, shift, false));
+        let spawn_early = |shift| spawn_predicted_count(scope, symbolic, pencil, shift, true);
+        let early: Option<&EarlyCount<'_, 's>> = early.then_some(&spawn_early);
         let t = Instant::now();
         let factor = symbolic.factorize(pencil, sigma)?;
         let factor_seconds = t.elapsed().as_secs_f64();
@@ -643,20 +700,28 @@ pub fn solve_pencil_from<'s>(
             count_below_shift,
             t_total,
             &mut pending,
+            early,
         )
     })
 }
 
+/// Starts the count's factorization at a shift the iteration placed
+/// ([`LanczosStart::early_count`]).
+type EarlyCount<'scope, 's> = dyn Fn(f64) -> PendingCount<'scope, 's> + 'scope;
+
 /// The thick-restart iterations of [`solve_pencil_from`] from the start block in `kr` to the
-/// certified solution (the Sturm check with `pending`'s count when it applies).
-fn iterate<'s>(
+/// certified solution (the Sturm check with `pending`'s count when it applies; with `early`,
+/// a count started by the iteration once its band's edge is placed).
+#[allow(clippy::too_many_arguments)]
+fn iterate<'scope, 's>(
     kr: &mut Krylov<'_, 's>,
     symbolic: &'s PencilSymbolic,
     options: &LanczosOptions,
     start: &LanczosStart<'_>,
     count_below_shift: usize,
     t_total: Instant,
-    pending: &mut Option<PendingCount<'_, 's>>,
+    pending: &mut Option<PendingCount<'scope, 's>>,
+    mut early: Option<&EarlyCount<'scope, 's>>,
 ) -> Result<(EigenSolution, Option<ShiftedFactor<'s>>), EigenError> {
     let pencil = kr.pencil;
     let n = kr.n;
@@ -670,6 +735,12 @@ fn iterate<'s>(
     loop {
         while kr.a + 2 * kr.p <= kr.ncv {
             kr.step()?;
+            if let Some(spawn) = early.filter(|_| pending.is_none())
+                && let Some(shift) = kr.separating_shift(nev, sigma)?
+            {
+                *pending = Some(spawn(shift));
+                early = None;
+            }
         }
         let ritz = rayleigh_ritz(&kr.h, kr.a, options.wanted)?;
         let t_idx: Vec<usize> = ritz.order.iter().copied().take(target.min(kr.a)).collect();

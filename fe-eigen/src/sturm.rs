@@ -62,7 +62,8 @@ use crate::pencil::SymmetricPencil;
 
 mod predicted;
 pub(crate) use predicted::{
-    Band, PendingCount, count_band, predicted_shift, spawn_predicted_count,
+    Band, PendingCount, RitzBound, count_band, counts_beside_iterations, predicted_shift,
+    separating_shift, spawn_predicted_count,
 };
 
 /// Outcome of a Sturm-sequence check of a set of computed eigenvalues lying in
@@ -235,10 +236,11 @@ pub struct SturmCount {
     pub estimate_seconds: f64,
     /// Seconds of the f64 factorizations.
     pub double_seconds: f64,
-    /// A predicted shift was factorized beside the Lanczos iterations
-    /// ([`crate::LanczosStart::count_shift`]), seconds of that factorization (on its own
+    /// A predicted shift was factorized beside the Lanczos iterations (the caller's,
+    /// [`crate::LanczosStart::count_shift`], or the iteration's own,
+    /// [`crate::LanczosStart::early_count`]), seconds of that factorization (on its own
     /// thread: not part of the check's wall time) and whether its count was the one used
-    /// ([`check_band_with_factor`]); `None`: no prediction was given.
+    /// ([`check_band_with_factor`]); `None`: none was factorized.
     pub predicted: Option<PredictedCount>,
 }
 
@@ -248,6 +250,10 @@ pub struct SturmCount {
 pub struct PredictedCount {
     /// The predicted shift, (rad/s)² for a blade.
     pub shift: f64,
+    /// Whether the iteration placed it, in the middle of the gap above the band once the
+    /// Ritz values' error intervals separated ([`crate::LanczosStart::early_count`]); false:
+    /// the caller's ([`crate::LanczosStart::count_shift`]).
+    pub early: bool,
     /// Seconds of its factorization (concurrent with the Lanczos iterations).
     pub factor_seconds: f64,
     /// Whether its inertia certified the band; false: the shift was not above the converged

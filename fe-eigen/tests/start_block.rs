@@ -70,6 +70,7 @@ fn previous_eigenvectors_as_start_give_the_same_modes() {
             vectors: Some(first.vectors.as_ref()),
             keep_factor: false,
             count_shift: None,
+            early_count: false,
         };
         let (warm, _) = solve_pencil_from(&p2, &symbolic, &options, &start).expect("warm");
         println!(
@@ -108,6 +109,7 @@ fn an_invariant_start_block_deflates_and_still_finds_every_mode() {
             vectors: Some(x),
             keep_factor: false,
             count_shift: None,
+            early_count: false,
         };
         let (again, _) = solve_pencil_from(&pencil, &symbolic, &options, &start).expect("warm");
         check_against_dense(&k1, &m, &again.values, &again);
@@ -131,6 +133,7 @@ fn the_kept_factor_solves_k_minus_sigma_m() {
         vectors: None,
         keep_factor: true,
         count_shift: None,
+        early_count: false,
     };
     let (sol, factor) = solve_pencil_from(&pencil, &symbolic, &options, &start).expect("solve");
     let factor = factor.expect("kept factor");
@@ -170,6 +173,7 @@ fn bad_start_blocks_are_named_errors() {
             vectors: Some(short.as_ref()),
             keep_factor: false,
             count_shift: None,
+            early_count: false,
         },
     )
     .unwrap_err();
@@ -191,6 +195,7 @@ fn bad_start_blocks_are_named_errors() {
             vectors: Some(bad.as_ref()),
             keep_factor: false,
             count_shift: None,
+            early_count: false,
         },
     )
     .unwrap_err();
@@ -267,4 +272,71 @@ fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
     };
     let (sol, _) = solve_pencil_from(&pencil, &sym, &options, &start).expect("solve");
     assert!(sol.stats.sturm_count.predicted.is_none());
+}
+
+/// The iteration's own count shift (`LanczosStart::early_count`): on a pool of more than one
+/// thread the count is factorized beside the iterations at the shift the Lanczos placed once
+/// the error intervals of λ_n and λ_{n+1} separated, which lies in the dense reference's gap
+/// (λ_n, λ_{n+1}), and its inertia is the certificate; the eigenvalues are those of the
+/// solve without it, bit for bit (the count does not touch the iterations), and against the
+/// dense reference as `check_against_dense`. Without or with keep_factor alike; a caller's
+/// `count_shift` takes precedence (its record says not early); one thread makes none.
+#[test]
+fn the_lanczos_places_its_own_count_in_the_gap_above_the_band() {
+    let (n, nev) = (240usize, 8usize);
+    let (k, _, m) = pencils(n, 21);
+    let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
+    let options = LanczosOptions {
+        n_wanted: nev,
+        block_size: 4,
+        factor: FactorOptions {
+            ordering: fe_eigen::Ordering::Metis,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
+    let sym = PencilSymbolic::analyze(&pencil, &options.factor).expect("analyze");
+    let (plain, _) =
+        solve_pencil_from(&pencil, &sym, &options, &LanczosStart::default()).expect("plain");
+    assert!(plain.stats.sturm_count.predicted.is_none());
+    let (top, next) = (reference.values[nev - 1], reference.values[nev]);
+    let concurrent = rayon::current_num_threads() > 1;
+    for keep_factor in [false, true] {
+        let start = LanczosStart {
+            early_count: true,
+            keep_factor,
+            ..Default::default()
+        };
+        let (sol, kept) = solve_pencil_from(&pencil, &sym, &options, &start).expect("solve");
+        assert_eq!(kept.is_some(), keep_factor);
+        check_against_dense(&k, &m, &sol.values, &sol);
+        assert_eq!(sol.values, plain.values, "keep_factor {keep_factor}");
+        let predicted = sol.stats.sturm_count.predicted;
+        if concurrent {
+            let p = predicted.expect("the iteration placed a count");
+            assert!(p.early && p.used, "{p:?}");
+            assert!(
+                top < p.shift && p.shift < next,
+                "{top} < {} < {next}",
+                p.shift
+            );
+            assert_eq!(sol.sturm.shift, p.shift);
+            assert_eq!(sol.sturm.count_below, nev);
+        } else {
+            assert!(predicted.is_none(), "one thread: no concurrent count");
+        }
+    }
+    let given = 0.5 * (top + next);
+    let start = LanczosStart {
+        early_count: true,
+        keep_factor: true,
+        count_shift: Some(given),
+        ..Default::default()
+    };
+    let (sol, _) = solve_pencil_from(&pencil, &sym, &options, &start).expect("solve");
+    if concurrent {
+        let p = sol.stats.sturm_count.predicted.expect("the caller's count");
+        assert!(!p.early && p.used && p.shift == given, "{p:?}");
+    }
 }
