@@ -206,15 +206,19 @@ fn bad_start_blocks_are_named_errors() {
     );
 }
 
-/// A predicted Sturm shift (`LanczosStart::count_shift`) factorized beside the iterations:
-/// placed in the gap above the band (the dense reference's midpoint of λ_n and λ_{n+1}) its
-/// inertia is the certificate (`predicted.used`); placed below the band's top, or above
-/// λ_{n+1} (an eigenvalue between the band and the shift), it is not used and the usual
-/// count decides. Every variant gives the same eigenvalues as the solve without a
-/// prediction (the same iterations: bit for bit) and a passed check; against the dense
-/// reference as `check_against_dense`.
-#[test]
-fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
+/// The pencil of the two count tests: K₁ and M of [`pencils`] (n = 240, seed 21), 8 modes,
+/// block 4, METIS, with its dense reference and its symbolic analysis.
+struct GapCase {
+    nev: usize,
+    k: Sp,
+    m: Sp,
+    reference: dense::DenseEigen,
+    options: LanczosOptions,
+    pencil: SymmetricPencil,
+    sym: PencilSymbolic,
+}
+
+fn gap_case() -> GapCase {
     let (n, nev) = (240usize, 8usize);
     let (k, _, m) = pencils(n, 21);
     let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
@@ -229,6 +233,35 @@ fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
     };
     let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
     let sym = PencilSymbolic::analyze(&pencil, &options.factor).expect("analyze");
+    GapCase {
+        nev,
+        k,
+        m,
+        reference,
+        options,
+        pencil,
+        sym,
+    }
+}
+
+/// A predicted Sturm shift (`LanczosStart::count_shift`) factorized beside the iterations:
+/// placed in the gap above the band (the dense reference's midpoint of λ_n and λ_{n+1}) its
+/// inertia is the certificate (`predicted.used`); placed below the band's top, or above
+/// λ_{n+1} (an eigenvalue between the band and the shift), it is not used and the usual
+/// count decides. Every variant gives the same eigenvalues as the solve without a
+/// prediction (the same iterations: bit for bit) and a passed check; against the dense
+/// reference as `check_against_dense`.
+#[test]
+fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
+    let GapCase {
+        nev,
+        k,
+        m,
+        reference,
+        options,
+        pencil,
+        sym,
+    } = gap_case();
     let keep = LanczosStart {
         keep_factor: true,
         ..Default::default()
@@ -283,20 +316,15 @@ fn a_predicted_count_certifies_only_from_the_gap_above_the_band() {
 /// `count_shift` takes precedence (its record says not early); one thread makes none.
 #[test]
 fn the_lanczos_places_its_own_count_in_the_gap_above_the_band() {
-    let (n, nev) = (240usize, 8usize);
-    let (k, _, m) = pencils(n, 21);
-    let reference = dense::solve_sparse(k.as_ref(), m.as_ref()).expect("dense");
-    let options = LanczosOptions {
-        n_wanted: nev,
-        block_size: 4,
-        factor: FactorOptions {
-            ordering: fe_eigen::Ordering::Metis,
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let pencil = SymmetricPencil::new(k.as_ref(), m.as_ref()).expect("pencil");
-    let sym = PencilSymbolic::analyze(&pencil, &options.factor).expect("analyze");
+    let GapCase {
+        nev,
+        k,
+        m,
+        reference,
+        options,
+        pencil,
+        sym,
+    } = gap_case();
     let (plain, _) =
         solve_pencil_from(&pencil, &sym, &options, &LanczosStart::default()).expect("plain");
     assert!(plain.stats.sturm_count.predicted.is_none());
