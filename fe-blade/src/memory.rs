@@ -237,10 +237,11 @@ impl MemoryEstimate {
     /// factorizes it beside the eigen factorization (`fe_eigen::LanczosStart::count_shift`),
     /// or beside the Lanczos iterations at a shift they place
     /// (`fe_eigen::LanczosStart::early_count`): one more factorization's transients
-    /// ([`Self::factorization_workspace_bytes`]) at that moment, counted here too. So are the two matrices such a sweep keeps for all its
-    /// speeds, M_Ω with the unit centrifugal load and the eigen pencils' validated M (each
-    /// values and a pattern; counted in full at every phase, an overestimate of the
-    /// prestress phase, which counted its own M_Ω already).
+    /// ([`Self::factorization_workspace_bytes`]) at that moment, counted here too. So are
+    /// the two matrices such a sweep keeps for all its speeds, M_Ω with the unit centrifugal
+    /// load and the eigen pencils' validated M (each values and a pattern; counted in full
+    /// at every phase, an overestimate of the prestress phase, which counted its own M_Ω
+    /// already).
     pub fn with_sweep_reuse(mut self, n_modes: usize, extra_vectors: usize) -> Self {
         let vectors = (self.dofs as u128)
             .saturating_mul(n_modes.saturating_add(extra_vectors.saturating_add(1)) as u128)

@@ -64,8 +64,8 @@ pub(crate) fn spawn_predicted_count<'scope, 's: 'scope>(
 
 /// A Ritz value θ of the shift-invert operator (K − σM)⁻¹M and its residual bound β: the
 /// operator, self-adjoint in the M-inner product, has an eigenvalue in [θ − β, θ + β]
-/// (β = ‖Op y − θ y‖_M for the M-unit Ritz vector y; Parlett, *The Symmetric Eigenvalue
-/// Problem*, Thm 4.5.1).
+/// (β = ‖Op y − θ y‖_M for the M-unit Ritz vector y: the Krylov–Weinstein residual bound,
+/// Parlett, *The Symmetric Eigenvalue Problem*, ch. 4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct RitzBound {
     pub(crate) theta: f64,
