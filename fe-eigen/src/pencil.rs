@@ -62,10 +62,8 @@ impl SymmetricCsc {
             });
         if !canonical {
             let mut out = Self::from_faer(name, a.as_ref(), n)?;
-            if let Some(shared) = share
-                && **shared == *out.pattern
-            {
-                out.pattern = Arc::clone(shared);
+            if let Some(shared) = share {
+                out.share_pattern(shared);
             }
             return Ok(out);
         }
@@ -77,14 +75,24 @@ impl SymmetricCsc {
             });
         }
         let (_, _, col_ptr, _, row_idx) = symbolic.into_parts();
-        let own = CscPattern { col_ptr, row_idx };
-        let pattern = match share {
-            Some(shared) if **shared == own => Arc::clone(shared),
-            _ => Arc::new(own),
+        let mut out = Self {
+            n,
+            pattern: Arc::new(CscPattern { col_ptr, row_idx }),
+            values,
         };
-        let out = Self { n, pattern, values };
+        if let Some(shared) = share {
+            out.share_pattern(shared);
+        }
         out.check_symmetric(name)?;
         Ok(out)
+    }
+
+    /// Uses `shared` instead of its own pattern when the two are equal, freeing its own: K
+    /// and M of one assembly then store their pattern once.
+    fn share_pattern(&mut self, shared: &Arc<CscPattern>) {
+        if !Arc::ptr_eq(&self.pattern, shared) && **shared == *self.pattern {
+            self.pattern = Arc::clone(shared);
+        }
     }
 
     /// The shared pattern.
@@ -486,9 +494,7 @@ impl SymmetricPencil {
         }
         let k = SymmetricCsc::from_faer("K", k, n)?;
         let mut m = SymmetricCsc::from_faer("M", m, n)?;
-        if *m.pattern == *k.pattern {
-            m.pattern = Arc::clone(&k.pattern);
-        }
+        m.share_pattern(&k.pattern);
         Ok(Self::from_parts(k, Arc::new(m)))
     }
 
@@ -524,9 +530,7 @@ impl SymmetricPencil {
             || SymmetricCsc::from_owned("M", m, n, None),
         );
         let (k, mut m) = (k?, m?);
-        if *m.pattern == *k.pattern {
-            m.pattern = Arc::clone(&k.pattern);
-        }
+        m.share_pattern(&k.pattern);
         Ok(Self::from_parts(k, Arc::new(m)))
     }
 
@@ -656,6 +660,21 @@ mod tests {
         assert_eq!(second.m_norm(), reference.m_norm());
         assert!(std::ptr::eq(second.m(), first.m()));
         assert!(Arc::ptr_eq(second.k().pattern(), second.m().pattern()));
+        // K and M are checked on two threads: M still takes K's pattern, and with both
+        // matrices bad the error names K
+        assert!(Arc::ptr_eq(first.k().pattern(), first.m().pattern()));
+        let bad_k: Vec<_> = k
+            .iter()
+            .map(|&(i, j, v)| (i, j, if i < j { 9.0 } else { v }))
+            .collect();
+        let bad_m: Vec<_> = m
+            .iter()
+            .map(|&(i, j, v)| (i, j, if i < j { 9.0 } else { v }))
+            .collect();
+        assert!(matches!(
+            SymmetricPencil::from_matrices(faer_matrix(3, &bad_k), faer_matrix(3, &bad_m)),
+            Err(EigenError::NotSymmetric { matrix: "K", .. })
+        ));
         let skew = [
             (0, 0, 4.0),
             (1, 0, -1.0),

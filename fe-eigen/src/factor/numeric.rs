@@ -166,10 +166,11 @@ impl PencilSymbolic {
 /// A new zeroed block for a factor's values, its pages first written by every thread of
 /// `par`. A zeroed allocation this large is fresh memory whose pages the kernel clears at
 /// their first write, and faer's supernodal kernel zero-fills the values on the calling thread
-/// alone, so on this 2-core box (which clears fresh pages at about 1 GB/s) the first
-/// factorization of the fine mesh's 0.9 GB factor spent about a second in one thread's page
-/// faults; touched here in 4 MiB chunks by all threads first, its own zero-fill runs over
-/// mapped pages.
+/// alone. On the 2-core reference box the first factorization of the Bo 105 fine mesh
+/// (0.9 GB factor) spent 0.3-0.8 s of its 4 s in that thread's page faults, the paper mesh's
+/// (6.4 GB) about 5 s (`benches/results/first-touch-and-early-count.md`). Touched here in
+/// 4 MiB chunks by all threads first, the kernel's clearing is shared and faer's own
+/// zero-fill runs over mapped pages.
 fn fresh_values<T: FactorScalar>(len: usize, par: Par) -> Vec<T> {
     use rayon::prelude::*;
     let mut values = vec![T::from_f64(0.0); len];
