@@ -38,7 +38,6 @@
 use fe_mesh::inp::InpMaterial;
 use fe_mesh::quality::{element_coordinates, jacobian_columns};
 use fe_mesh::{BladeMesh, MaterialRegion};
-use section::SectionSpec;
 
 use crate::blade::BladeDescription;
 use crate::error::{BladeFeError, Result};
@@ -46,18 +45,6 @@ use crate::materials::{lower_shell_constants, material_constants};
 
 /// The name of the lower skin's material and element set (module docs).
 pub const LOWER_SHELL: &str = "shell_lower";
-
-/// Whether two sections have the same materials (shell plies and their materials, core
-/// materials and Poisson ratio): the parts an interval takes from its lower station.
-pub fn same_materials(a: &SectionSpec, b: &SectionSpec) -> bool {
-    a.shell.material == b.shell.material
-        && a.shell.plies_deg == b.shell.plies_deg
-        && a.shell.ply_materials == b.shell.ply_materials
-        && a.shell.lower == b.shell.lower
-        && a.core.rohacell == b.core.rohacell
-        && a.core.honeycomb == b.core.honeycomb
-        && a.core.poisson == b.core.poisson
-}
 
 /// The volume of brick `e`, m³: ∫ det J over the 2×2×2 Gauss points.
 pub fn element_volume(mesh: &fe_mesh::Mesh, e: usize) -> f64 {
@@ -92,7 +79,7 @@ pub fn lofted_materials(
     let group: Vec<usize> = (0..stations.len())
         .map(|k| {
             (0..=k)
-                .find(|&j| same_materials(&stations[j].section, &stations[k].section))
+                .find(|&j| stations[j].section.same_materials(&stations[k].section))
                 .unwrap_or(k)
         })
         .collect();

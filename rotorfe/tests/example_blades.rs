@@ -93,6 +93,14 @@ fn check_blade_and_results(
     let results = std::fs::read_to_string(run_dir.join("results.json")).unwrap();
     let report = std::fs::read_to_string(run_dir.join("report.md")).unwrap();
     assert!(report.contains("## Elastic couplings"), "{name}: report");
+    let by_stations = std::fs::read_to_string(cfg)
+        .unwrap()
+        .contains("[[blade.stations]]");
+    assert_eq!(
+        report.contains("Along the span"),
+        by_stations,
+        "{name}: per-station couplings"
+    );
     (doc, serde_json::from_str(&results).unwrap())
 }
 
@@ -165,11 +173,21 @@ fn the_deck_of_a_stations_blade_is_written_or_refused_by_name() {
 }
 
 /// The bending-twist coupled (CAS) example: `run` succeeds and writes its files (through
-/// `check_blade`), and its deck carries the lower skin's own material and element set
+/// `check_blade_and_results`) with each station's flap-twist coupling by both analyses, and its deck carries the lower skin's own material and element set
 /// (`shell_lower`), the upper skin's `shell`.
 #[test]
 fn cas_bending_twist_blade_runs_and_its_deck_has_both_skins() {
-    check_blade("cas_bending_twist.toml", &[0.0, 1.0]);
+    let (_, results) = check_blade_and_results("cas_bending_twist.toml", &[0.0, 1.0]);
+    // Each station's K_ft by both analyses; the thin-walled closed form, given each wall its
+    // own skin, within 12 % of the warping FE (the tolerance and the measured −9.5 % of
+    // study::couplings' CAS unit test, the same section).
+    let stations = results["elastic_couplings"]["stations"].as_array().unwrap();
+    assert_eq!(stations.len(), 2, "{stations:?}");
+    for st in stations {
+        let k = |a: &str| st["couplings"][a]["k_flap_torsion"].as_f64().unwrap();
+        let (fe, tw) = (k("finite_element"), k("thin_walled"));
+        assert!(fe.abs() > 1e3 && (tw / fe - 1.0).abs() < 0.12, "{st}");
+    }
     let dir = tempfile::tempdir().unwrap();
     let deck = dir.path().join("cas.inp");
     let (code, _, err) = export_deck("cas_bending_twist.toml", &deck);

@@ -28,6 +28,7 @@
 use crate::error::SectionError;
 use crate::geometry::Point;
 use crate::laminate::{Laminate, Ply, PlyMaterial};
+use crate::layout::SectionLayout;
 use crate::spec::SectionSpec;
 use serde::{Deserialize, Serialize};
 
@@ -188,6 +189,34 @@ impl SectionSpec {
             Skin::Upper => self.laminate(),
             Skin::Lower => self.lower_laminate(),
         }
+    }
+
+    /// The wall laminates of the closed mid-line `midline` of `layout`'s shell (edge k from
+    /// point k to point k + 1, the last edge closing the loop), as the thin-walled closed form
+    /// `crate::anisotropic::thin_walled::thin_walled_stiffness` takes them: one laminate for
+    /// the whole wall when the shell has no lower skin of its own, else one per edge, the
+    /// laminate of the skin of the edge's midpoint (module docs: the split).
+    pub fn midline_laminates(
+        &self,
+        layout: &SectionLayout,
+        midline: &[Point],
+    ) -> Result<Vec<Laminate>, SectionError> {
+        let upper = self.laminate()?;
+        if !self.has_lower_skin() {
+            return Ok(vec![upper]);
+        }
+        let lower = self.lower_laminate()?;
+        let n = midline.len();
+        Ok((0..n)
+            .map(|k| {
+                let (a, b) = (midline[k], midline[(k + 1) % n]);
+                let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+                match Skin::of_point(mid, &layout.outer_upper, &layout.outer_lower) {
+                    Skin::Upper => upper.clone(),
+                    Skin::Lower => lower.clone(),
+                }
+            })
+            .collect())
     }
 
     /// The material of ply `k` of the lower skin.

@@ -232,6 +232,21 @@ fn positive(field: &str, v: f64, unit: &str) -> Result<(), SectionError> {
 }
 
 impl SectionSpec {
+    /// Whether `self` and `other` are made of the same materials: the shell's plies and their
+    /// materials (both skins) and the core materials and Poisson ratio, the parts a span
+    /// interval takes from the station at or below it (`crate::stations`); the geometry
+    /// (airfoil, chord, thickness, split) may differ.
+    pub fn same_materials(&self, other: &SectionSpec) -> bool {
+        let (a, b) = (&self.shell, &other.shell);
+        a.material == b.material
+            && a.plies_deg == b.plies_deg
+            && a.ply_materials == b.ply_materials
+            && a.lower == b.lower
+            && self.core.rohacell == other.core.rohacell
+            && self.core.honeycomb == other.core.honeycomb
+            && self.core.poisson == other.core.poisson
+    }
+
     /// The outer profile (generated or read from the file).
     pub fn airfoil(&self) -> Result<Airfoil, SectionError> {
         match &self.airfoil {

@@ -27,8 +27,9 @@ use section::SectionSpec;
 use section::anisotropic::{ClassicalStiffness, blade_section, thin_walled, warping};
 use serde::Serialize;
 
-use crate::config::SectionMethod;
+use crate::config::{BladeConfig, SectionMethod};
 use crate::error::StudyError;
+use crate::spanwise::{self, Side};
 
 /// A coupling below this fraction of √(K_ii K_jj) is called round-off in the report and in
 /// `rotorfe section` (a balanced lay-up's computed couplings are 1e-12 to 1e-14 of it).
@@ -147,11 +148,55 @@ pub fn section_couplings(spec: &SectionSpec, field: &str) -> Result<SectionCoupl
         blade_section::section_warping_mesh(spec, &layout, &lam, through_thickness_poisson(spec))
             .map_err(named)?;
     let fe = warping::solve(&mesh).map_err(named)?;
-    let tw = thin_walled::thin_walled_stiffness(&layout.reference_loop(), &[lam]).map_err(named)?;
+    let midline = layout.reference_loop();
+    let walls = spec.midline_laminates(&layout, &midline).map_err(named)?;
+    let tw = thin_walled::thin_walled_stiffness(&midline, &walls).map_err(named)?;
     Ok(SectionCouplings {
         finite_element: CouplingTerms::of(&fe.stiffness),
         thin_walled: CouplingTerms::of(&tw),
     })
+}
+
+/// The couplings at one station of a blade described by stations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StationCouplings {
+    /// Span fraction of the station (0 root, 1 tip).
+    pub span_fraction: f64,
+    /// `right`: the station's own section; `left`: the end of the interval below, where the
+    /// lay-up, core or non-structural mass changes at the station.
+    pub side: Side,
+    /// Both anisotropic analyses of that section.
+    pub couplings: SectionCouplings,
+}
+
+/// The couplings at every station of `cfg`'s blade, and at the left limit of each station
+/// where the section's materials change (`spanwise::sample_points` without interior points).
+/// Equal sections are analysed once. A blade without stations gives its root and tip, the
+/// same section.
+pub fn station_couplings(cfg: &BladeConfig) -> Result<Vec<StationCouplings>, StudyError> {
+    let blade = cfg.blade_stations()?;
+    let mut cache: Vec<(SectionSpec, SectionCouplings)> = Vec::new();
+    let mut out = Vec::new();
+    for p in spanwise::sample_points(&blade, 0) {
+        let spec = blade
+            .section_in(p.interval, p.span_fraction)
+            .map_err(crate::config::station_error)?;
+        let couplings = match cache.iter().find(|(s, _)| *s == spec) {
+            Some((_, c)) => *c,
+            None => {
+                let at = format!("the section at span_fraction {:.4}", p.span_fraction);
+                let c = section_couplings(&spec, &at)?;
+                cache.push((spec, c));
+                c
+            }
+        };
+        out.push(StationCouplings {
+            span_fraction: p.span_fraction,
+            side: p.side,
+            couplings,
+        });
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -194,5 +239,41 @@ mod tests {
             .unwrap(),
         );
         assert_eq!(balanced.applied_to(station), station);
+    }
+
+    /// A bending-twist (CAS) Bo 105 section, four plies at +20° on the upper skin and −20° on
+    /// the lower (`examples/blades/cas_bending_twist.toml`): the thin-walled closed form, given
+    /// each mid-line edge's own skin, against the warping finite elements of the same section.
+    /// The closed form sees the shell wall only (no foam or honeycomb core) as a membrane, so it
+    /// is an estimate, not the reference. Measured (2026-12-25): K_ft −1814 against −2005 N m²
+    /// (−9.5 %), GJ 3660 against 4085 N m²; the dimensionless coupling K_ft/√(GJ·EI_flap),
+    /// which the stiffness the core adds cancels from, 0.4379 against 0.4516 (−3.0 %). Held to
+    /// 12 % and 5 %. Given only the upper laminate (a CUS wall) the closed form's K_ft is
+    /// a small fraction of this, which the check refuses.
+    #[test]
+    fn cas_thin_walled_sees_both_skins() {
+        let mut spec = SectionSpec::default();
+        spec.shell.plies_deg = vec![20.0; 4];
+        spec.shell.lower = Some(section::skin::SkinLayup {
+            plies_deg: vec![-20.0; 4],
+            ply_materials: Vec::new(),
+        });
+        let c = section_couplings(&spec, "section").unwrap();
+        let (fe, tw) = (c.finite_element, c.thin_walled);
+        println!("finite element {fe:?}\nthin walled {tw:?}");
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        let ratio =
+            |t: &CouplingTerms| t.k_flap_torsion / (t.stiffness[1][1] * t.stiffness[2][2]).sqrt();
+        assert!(fe.k_flap_torsion.abs() > 1e3, "{fe:?}");
+        assert!(
+            rel(tw.k_flap_torsion, fe.k_flap_torsion) < 0.12,
+            "{tw:?} against {fe:?}"
+        );
+        assert!(rel(ratio(&tw), ratio(&fe)) < 0.05, "{tw:?} against {fe:?}");
+        let (layout, upper) = spec.layout_and_laminate().unwrap();
+        let upper_only = thin_walled::thin_walled_stiffness(&layout.reference_loop(), &[upper]);
+        let upper_only = CouplingTerms::of(&upper_only.unwrap());
+        println!("thin walled, upper laminate all round {upper_only:?}");
+        assert!(upper_only.k_flap_torsion.abs() < 0.2 * fe.k_flap_torsion.abs());
     }
 }

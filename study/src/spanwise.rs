@@ -90,14 +90,7 @@ pub fn sample_points(blade: &BladeStations, per_interval: usize) -> Vec<SamplePo
 fn jumps_at(blade: &BladeStations, k: usize) -> bool {
     let (below, here) = (&blade.stations[k - 1], &blade.stations[k]);
     let (a, b) = (&below.section, &here.section);
-    a.shell.plies_deg != b.shell.plies_deg
-        || a.shell.material != b.shell.material
-        || a.shell.ply_materials != b.shell.ply_materials
-        || a.core.rohacell != b.core.rohacell
-        || a.core.honeycomb != b.core.honeycomb
-        || a.core.poisson != b.core.poisson
-        || a.mesh != b.mesh
-        || below.nonstructural_mass != here.nonstructural_mass
+    !a.same_materials(b) || a.mesh != b.mesh || below.nonstructural_mass != here.nonstructural_mass
 }
 
 /// Both section analyses at one span point.
@@ -267,4 +260,37 @@ fn shear_center_at(samples: &[SpanSample], r: f64) -> f64 {
     let (a, b) = (&samples[k - 1], &samples[k]);
     let t = (r - a.r_m) / (b.r_m - a.r_m);
     a.shear_center_y + t * (b.shear_center_y - a.shear_center_y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use section::skin::SkinLayup;
+
+    /// A change of the lower skin's lay-up alone (a CAS root doubler on the lower skin) is a
+    /// jump: the station's left limit is analysed besides its own section; the same blade
+    /// without it has none.
+    #[test]
+    fn a_lower_skin_change_is_a_jump() {
+        let mut blade = BladeStations::uniform(SectionSpec::default(), 0.0);
+        let mut middle = blade.stations[0].clone();
+        middle.span_fraction = 0.5;
+        blade.stations.insert(1, middle);
+        let lefts = |b: &BladeStations| {
+            sample_points(b, 2)
+                .iter()
+                .filter(|p| p.side == Side::Left)
+                .count()
+        };
+        assert_eq!(lefts(&blade), 0);
+        let plies = blade.stations[1].section.shell.plies_deg.clone();
+        for st in &mut blade.stations[1..] {
+            st.section.shell.lower = Some(SkinLayup {
+                plies_deg: plies.iter().map(|a| -a).rev().collect(),
+                ply_materials: Vec::new(),
+            });
+        }
+        assert!(jumps_at(&blade, 1));
+        assert_eq!(lefts(&blade), 1);
+    }
 }

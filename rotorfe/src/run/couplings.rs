@@ -1,5 +1,5 @@
-//! The study's "Elastic couplings" section: the coupling terms of the root section by both
-//! anisotropic analyses, and the frequency shift the couplings cause, the Galerkin beam solved
+//! The study's "Elastic couplings" section: the coupling terms of the blade's section by both
+//! anisotropic analyses (of each station for a blade described by stations), and the frequency shift the couplings cause, the Galerkin beam solved
 //! twice (as built, and with K_et = K_ft = K_lt = 0, every other property kept;
 //! `study::pipeline::ElasticCouplings`). The rule for which analysis feeds the beam is
 //! `study::couplings`'.
@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use modal::{ModalModel, ModeKind};
 use serde::Serialize;
 use study::config::{BladeConfig, SectionMethod};
-use study::couplings::{CouplingTerms, SectionCouplings};
+use study::couplings::{CouplingTerms, SectionCouplings, StationCouplings};
 use study::pipeline::{self, ElasticCouplings};
 
 use crate::error::RotorfeError;
@@ -36,6 +36,10 @@ pub(super) struct FrequencyShift {
 pub(super) struct CouplingStudy {
     /// The root section's couplings by both anisotropic analyses (beam sign convention).
     pub root_section: SectionCouplings,
+    /// Each station's couplings (and the left limits where the materials change); empty for a
+    /// uniform blade.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stations: Vec<StationCouplings>,
     /// The section method whose anisotropic analysis the beam took them from
     /// (`galerkin.section_method`).
     pub beam_method: SectionMethod,
@@ -51,6 +55,11 @@ pub(super) fn coupling_study(
     coupled: &[&ModalModel],
 ) -> Result<CouplingStudy, RotorfeError> {
     let root_section = study::couplings::section_couplings(&cfg.root_section()?, "section")?;
+    let stations = if cfg.blade.stations.is_empty() {
+        Vec::new()
+    } else {
+        study::couplings::station_couplings(cfg)?
+    };
     let beam = pipeline::blade_beam_with(cfg, section, ElasticCouplings::Removed)?;
     let speeds: Vec<f64> = coupled.iter().map(|m| m.rotor_speed_rad_s).collect();
     let uncoupled = pipeline::galerkin_sweep(cfg, &beam, &speeds, cfg.galerkin.modes)?;
@@ -72,22 +81,30 @@ pub(super) fn coupling_study(
     }
     Ok(CouplingStudy {
         root_section,
+        stations,
         beam_method: cfg.galerkin.section_method,
         shifts,
     })
 }
 
+/// The cells of one row of the terms table (after the row's leading cells), each term as
+/// `{:.4e}` with a negative zero printed as 0.
+fn terms_cells(t: &CouplingTerms) -> String {
+    // x + 0.0 is +0.0 for x = −0.0 and x otherwise.
+    let e = |x: f64| format!("{:.4e}", x + 0.0);
+    format!(
+        "{} | {} | {} | {} | {:.2e} |",
+        e(t.k_extension_torsion),
+        e(t.k_flap_torsion),
+        e(t.k_lag_torsion),
+        e(t.ei_product),
+        t.max_twist_coupling_ratio + 0.0
+    )
+}
+
 /// One row of the terms table.
 fn terms_row(s: &mut String, name: &str, t: &CouplingTerms) {
-    let _ = writeln!(
-        s,
-        "| {name} | {:.4e} | {:.4e} | {:.4e} | {:.4e} | {:.2e} |",
-        t.k_extension_torsion,
-        t.k_flap_torsion,
-        t.k_lag_torsion,
-        t.ei_product,
-        t.max_twist_coupling_ratio
-    );
+    let _ = writeln!(s, "| {name} | {}", terms_cells(t));
 }
 
 /// The coupling terms of a section by both anisotropic analyses as a Markdown table (beam sign
@@ -113,6 +130,25 @@ pub(super) fn couplings_md(study: &CouplingStudy, stations: bool) -> String {
         study.beam_method.name()
     );
     s.push_str(&terms_table(c));
+    if !study.stations.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nAlong the span, by the analysis the beam takes (`{}`); `left` is the end of the interval below a station whose materials change:\n",
+            study.beam_method.name()
+        );
+        s.push_str(
+            "| span fraction | side | K_et (N m) | K_ft (N m²) | K_lt (N m²) | EI_fl (N m²) | ratio |\n",
+        );
+        s.push_str("|---:|---|---:|---:|---:|---:|---:|\n");
+        for st in &study.stations {
+            let t = st.couplings.for_method(study.beam_method);
+            let side = match st.side {
+                study::spanwise::Side::Right => "station",
+                study::spanwise::Side::Left => "left",
+            };
+            let _ = writeln!(s, "| {:.4} | {side} | {}", st.span_fraction, terms_cells(t));
+        }
+    }
     if c.for_method(study.beam_method).is_round_off() {
         let _ = writeln!(
             s,
