@@ -60,6 +60,14 @@ impl BeamFormat {
 pub fn read_beam(path: impl AsRef<Path>, options: &ElastoDynOptions) -> Result<Beam> {
     let path = path.as_ref();
     let name = path.display().to_string();
+    if path.is_dir() {
+        return Err(GalerkinError::Io {
+            path: name,
+            message: "a directory; expected a beam properties file (a rotorfe beam TOML, an \
+                      ElastoDyn main input file or a BModes main file)"
+                .into(),
+        });
+    }
     let text = std::fs::read_to_string(path).map_err(|e| GalerkinError::Io {
         path: name.clone(),
         message: e.to_string(),

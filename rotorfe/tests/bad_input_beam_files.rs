@@ -159,6 +159,22 @@ const ROWS: &[Row] = &[
         code: 1,
         fragments: &["--write-elastodyn", "--solver galerkin"],
     },
+    // A directory where a file is read: named as the argument it came from, with what was
+    // expected, not only the operating system's "Is a directory".
+    Row {
+        args: &["modes", "--beam", "{dir}"],
+        edit: None,
+        files: &[],
+        code: 1,
+        fragments: &["argument --beam", "a directory", "beam properties file"],
+    },
+    Row {
+        args: &["section", "--config", "{dir}"],
+        edit: None,
+        files: &[],
+        code: 1,
+        fragments: &["configuration", "a directory", "configuration TOML file"],
+    },
     Row {
         args: &["modes", "--write-elastodyn", "{dir}/mine.dat"],
         edit: None,

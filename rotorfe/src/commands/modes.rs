@@ -45,18 +45,22 @@ pub fn galerkin(
         cfg.galerkin_dofs(),
         "the degrees of freedom of the Galerkin model, 3 × galerkin.basis_per_family",
     )?;
-    let beam = match beam_file {
-        Some(p) => {
-            let beam = galerkin::read_beam(&p, &galerkin::ElastoDynOptions::default())
-                .map_err(|e| study::StudyError::Config(format!("{}: {e}", p.display())))?;
-            study::limits::check_beam(&p.display().to_string(), &beam)?;
-            beam
-        }
-        None => {
-            let a = pipeline::section_analysis(&cfg)?;
-            pipeline::blade_beam(&cfg, &a)?
-        }
-    };
+    let beam =
+        match beam_file {
+            Some(p) => {
+                let beam = galerkin::read_beam(&p, &galerkin::ElastoDynOptions::default())
+                    .map_err(|e| study::StudyError::Argument {
+                        name: "--beam".into(),
+                        message: e.to_string(),
+                    })?;
+                study::limits::check_beam(&p.display().to_string(), &beam)?;
+                beam
+            }
+            None => {
+                let a = pipeline::section_analysis(&cfg)?;
+                pipeline::blade_beam(&cfg, &a)?
+            }
+        };
     study::limits::check_rotor_speed("--omega", omega, &beam)?;
     let (solution, model) = pipeline::galerkin_modes(&cfg, &beam, omega, n)?;
     if let Some(p) = outputs.modal_out {

@@ -422,6 +422,10 @@ impl BladeConfig {
     pub fn load(path: Option<&Path>) -> Result<Self, StudyError> {
         match path {
             None => Ok(Self::bo105()),
+            Some(p) if p.is_dir() => Err(StudyError::Config(format!(
+                "{}: a directory; expected a configuration TOML file",
+                p.display()
+            ))),
             Some(p) => {
                 let text = std::fs::read_to_string(p).map_err(|e| StudyError::Io {
                     path: p.to_path_buf(),
