@@ -25,6 +25,8 @@
 //! * [`peer`] — the combined report (markdown);
 //! * [`elements`] — the element comparison on the blade (`elements` binary: C3D8R physical and
 //!   stiffness, C3D8I, C3D8 on several meshes, at rest and rotating, beside ccx C3D8R/C3D8I);
+//! * [`example_blades`] — the shipped example blades: lofted FE against Galerkin and against
+//!   CalculiX on the exported deck (`example_blades` binary);
 //! * [`error`] — typed errors.
 //!
 //! ```
@@ -48,6 +50,7 @@ pub mod calculix;
 pub mod child;
 pub mod elements;
 pub mod error;
+pub mod example_blades;
 pub mod peer;
 pub mod rates;
 pub mod refinement;

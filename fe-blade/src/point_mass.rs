@@ -151,6 +151,21 @@ impl PointMassCoupling {
         Ok(())
     }
 
+    /// The mass as the `.inp` deck writes it ([`fe_mesh::inp_point_mass`]): T = the first
+    /// three rows of G, R = its fourth (θ_x), so the deck's m TᵀT + J RᵀR is this coupling's
+    /// Gᵀ M_p G exactly.
+    pub fn inp_point_mass(&self) -> fe_mesh::inp_point_mass::InpPointMass {
+        let row = |i: usize| -> [f64; 24] { std::array::from_fn(|j| self.g[(i, j)]) };
+        fe_mesh::inp_point_mass::InpPointMass {
+            position: self.position,
+            mass_kg: self.mass_kg,
+            rotary_inertia_kg_m2: self.rotary_inertia_kg_m2,
+            nodes: self.nodes,
+            translation: [row(0), row(1), row(2)],
+            rotation_x: row(3),
+        }
+    }
+
     /// Adds Gᵀ f to the load `load` (free equations) for a point force `f` (and no moment).
     pub fn add_force(&self, load: &mut [f64], dofs: &DofMap, f: [f64; 3]) {
         let mut q = nalgebra::Vector6::zeros();

@@ -377,21 +377,31 @@ fn rotating_and_export_paths_run_on_the_lofted_blade() {
 }
 
 /// CalculiX (ccx, when installed) on the exported deck of the lofted blade with the root
-/// doubler and the balance mass (per-interval and added-density materials; the tip mass's
-/// coupling has no deck equivalent and is left out): the first 6 frequencies at rest within
-/// 0.5 % of rotorfe's on the same 40x3x16 mesh of full-integration C3D8 bricks (the one
-/// formulation both codes implement alike: their C3D8I differ by an O(h²) term, 3e-2 at this
-/// span, docs/validation.md).
+/// doubler, the balance mass and the tip mass with its rotary inertia (per-interval and
+/// added-density materials; the tip mass as carrier nodes tied to its brick by `*EQUATION`s,
+/// `fe_mesh::inp_point_mass`): the first 6 frequencies at rest within 1e-5 of rotorfe's on the
+/// same 40x3x16 mesh of full-integration C3D8 bricks (the one formulation both codes implement
+/// alike: their C3D8I differ by an O(h²) term, 3e-2 at this span, tests/calculix_cus.rs). The
+/// tolerance is that of two exact eliminations of one linear constraint set, the deck's 13
+/// significant digits and the 7 of ccx's `.dat` table; the tip mass moves the first flap
+/// frequency by more than 1 %, and the rotary inertia alone the first torsion frequency by more
+/// than 1e-4 (checked here on rotorfe's side), so a coupling that is wrong or missing fails it.
+/// Measured (CalculiX 2.20): largest gap 9.4e-8; shifts 5.5e-2 (flap) and 2.1e-3 (torsion).
 #[test]
 fn calculix_agrees_on_the_lofted_deck() {
-    let mut b = engineered();
-    b.stations.point_masses.clear();
+    let b = engineered();
     let full = FeSpec {
         element: ElementChoice::C3d8,
         ..spec("40x3x16")
     };
     let model = BladeFeModel::build(&b, &full).unwrap();
-    let deck = fe_mesh::inp::inp_string(
+    let masses: Vec<_> = model
+        .point_masses()
+        .iter()
+        .map(|c| c.inp_point_mass())
+        .collect();
+    assert_eq!(masses.len(), 1);
+    let deck = fe_mesh::inp_point_mass::inp_string_with_point_masses(
         &model.mesh().mesh,
         model.material_constants(),
         &fe_mesh::inp::InpOptions {
@@ -400,6 +410,7 @@ fn calculix_agrees_on_the_lofted_deck() {
             clamped_node_set: "root".into(),
             n_modes: 6,
         },
+        &masses,
     )
     .unwrap();
     let dir = tempfile::tempdir().unwrap();
@@ -424,14 +435,35 @@ fn calculix_agrees_on_the_lofted_deck() {
         "ccx: {}",
         String::from_utf8_lossy(&run.stdout)
     );
-    let ours =
-        BladeFeModel::solve(&model, &SolveOptions::sweep(&[0.0], 6)).unwrap()[0].frequencies_hz();
+    let rest = &BladeFeModel::solve(&model, &SolveOptions::sweep(&[0.0], 6)).unwrap()[0];
+    let ours = rest.frequencies_hz();
     for (i, (a, c)) in ours.iter().zip(&ccx).enumerate() {
         eprintln!(
-            "mode {}: rotorfe {a:.4} Hz, ccx {c:.4} Hz ({:+.5})",
+            "mode {}: rotorfe {a:.6} Hz, ccx {c:.6} Hz ({:+.2e})",
             i + 1,
             a / c - 1.0
         );
-        assert!((a / c - 1.0).abs() < 0.005, "mode {}: {a} vs {c}", i + 1);
+        assert!((a / c - 1.0).abs() < 1e-5, "mode {}: {a} vs {c}", i + 1);
     }
+    // The masses matter at this tolerance: without the tip mass the first flap is > 1 %
+    // higher, without its rotary inertia the first torsion > 1e-4 higher.
+    let omega_of = |blade: &BladeDescription, kind: ModeKind| {
+        let m = BladeFeModel::build(blade, &full).unwrap();
+        BladeFeModel::solve(&m, &SolveOptions::sweep(&[0.0], 6)).unwrap()[0]
+            .modal
+            .find(kind, 1)
+            .unwrap()
+            .omega_rad_s
+    };
+    let with = |kind| rest.modal.find(kind, 1).unwrap().omega_rad_s;
+    let mut bare = b.clone();
+    bare.stations.point_masses.clear();
+    let flap_shift = omega_of(&bare, ModeKind::Flap) / with(ModeKind::Flap) - 1.0;
+    let mut no_j = b.clone();
+    no_j.stations.point_masses[0].rotary_inertia_kg_m2 = 0.0;
+    let torsion_shift = omega_of(&no_j, ModeKind::Torsion) / with(ModeKind::Torsion) - 1.0;
+    eprintln!(
+        "tip mass: flap-1 shift {flap_shift:+.3e}, its J: torsion-1 shift {torsion_shift:+.3e}"
+    );
+    assert!(flap_shift > 1e-2 && torsion_shift > 1e-4);
 }

@@ -143,11 +143,13 @@ fn export_deck(name: &str, deck: &Path) -> (Option<i32>, String, String) {
 }
 
 /// The CalculiX deck of a blade described by stations carries the FE model's own materials
-/// (the lofted blend writes one material set and an ELSET per material), and a blade with
-/// point masses is refused for the deck, naming them, since the deck cannot carry their
-/// rigid coupling: nothing is written.
+/// (the lofted blend writes one material set and an ELSET per material), and the tapered
+/// blade's tip mass is in its deck as a `TYPE=MASS` carrier node with its mass from the
+/// configuration (0.5 kg) and three `*EQUATION`s tying it to its brick, plus the rotation
+/// carrier of its rotary inertia (1e-3 kg m², one more `*EQUATION`; fe_mesh::inp_point_mass;
+/// CalculiX on such a deck: tests/calculix_decks.rs).
 #[test]
-fn the_deck_of_a_stations_blade_is_written_or_refused_by_name() {
+fn the_deck_of_a_stations_blade_carries_its_materials_and_point_masses() {
     let dir = tempfile::tempdir().unwrap();
     let deck = dir.path().join("blend.inp");
     let (code, _, err) = export_deck("airfoil_blend.toml", &deck);
@@ -157,11 +159,24 @@ fn the_deck_of_a_stations_blade_is_written_or_refused_by_name() {
         text.contains("*MATERIAL, NAME=shell"),
         "shell material in the deck"
     );
+    assert!(!text.contains("TYPE=MASS"), "the blend has no point mass");
     let tip_mass = dir.path().join("tapered.inp");
     let (code, _, err) = export_deck("tapered_composite.toml", &tip_mass);
-    assert_eq!(code, Some(1), "{err}");
-    assert!(err.contains("point mass"), "{err}");
-    assert!(!tip_mass.exists());
+    assert_eq!(code, Some(0), "{err}");
+    let text = std::fs::read_to_string(&tip_mass).unwrap();
+    assert!(
+        text.contains("*MASS, ELSET=POINT_MASS_0\n5.000000000000e-1\n"),
+        "tip mass in the deck"
+    );
+    assert_eq!(
+        text.matches("*EQUATION").count(),
+        4,
+        "three translations and θ_x"
+    );
+    assert!(
+        text.contains("*MASS, ELSET=POINT_ROTARY_0\n1.000000000000e-3\n"),
+        "the rotary inertia's carrier"
+    );
 }
 
 /// The bending-twist coupled (CAS) example: `run` succeeds and writes its files (through

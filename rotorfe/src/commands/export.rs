@@ -90,18 +90,6 @@ pub fn export(
                 &format!("the FE mesh {} (the mesh alone)", spec.mesh),
             )?;
             let mut mesh = fe_mesh::mesh_blade(&mesh_spec)?;
-            if format == ExportFormat::Inp && !blade.stations.point_masses.is_empty() {
-                return Err(RotorfeError::Argument {
-                    name: "--format".into(),
-                    message: format!(
-                        "inp: this blade carries {} point mass(es) ([[blade.point_masses]]), which \
-                         the FE model couples to their bricks by a rigid map that the deck has no \
-                         equivalent for yet; export --format mtx or petsc (their M holds the point \
-                         masses), or remove the point masses for the deck (nothing was written)",
-                        blade.stations.point_masses.len()
-                    ),
-                });
-            }
             if format == ExportFormat::Vtk {
                 produce_atomic(out, |tmp| {
                     Ok(fe_mesh::vtk::write_vtu(
@@ -129,7 +117,15 @@ pub fn export(
                     clamped_node_set: "root".into(),
                     n_modes: nmodes,
                 };
-                let mut text = fe_mesh::inp::inp_string(&mesh.mesh, &materials, &options)?;
+                // Point masses as carrier nodes tied to their brick by the FE model's rigid
+                // map (fe_mesh::inp_point_mass): the deck's M is the FE model's.
+                let masses: Vec<_> = fe_blade::point_mass::couple_point_masses(&blade, &mesh)?
+                    .iter()
+                    .map(|c| c.inp_point_mass())
+                    .collect();
+                let mut text = fe_mesh::inp_point_mass::inp_string_with_point_masses(
+                    &mesh.mesh, &materials, &options, &masses,
+                )?;
                 if spec.element == fe_blade::ElementChoice::C3d8r
                     && spec.hourglass == fe_blade::HourglassChoice::Physical
                 {
