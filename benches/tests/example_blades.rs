@@ -24,11 +24,11 @@ const BLADES: [&str; 2] = ["tapered_composite.toml", "airfoil_blend.toml"];
 /// galerkin/tests/tapered_rotating.rs). On the medium C3D8I mesh (14,986 elements), first flap
 /// and lag within 2 % and first torsion within 4 % of it, MAC ≥ 0.95 for each, at rest and at
 /// the rotor speed of 44.5 rad/s, on both example blades (the tapered composite blade with its
-/// root doubler, balance mass and tip mass; the NACA 23015 → 23012 blend): the issue's
-/// tolerances for the fine mesh, met already on the medium one. Measured: largest gaps −1.47 %
-/// (lag, tapered, 44.5 rad/s) in bending and −3.11 % (torsion, tapered, 44.5 rad/s), smallest
-/// MAC 0.986; 57 s in release on the loaded 2-core machine, the budget of one test, so the fine
-/// mesh is left to the bench binary.
+/// root doubler, balance mass and tip mass; the NACA 23015 → 23012 blend): the tolerances
+/// asked of the fine mesh, met already on the medium one. Measured: largest gaps −1.47 % (lag,
+/// tapered, 44.5 rad/s) in bending and −3.11 % (torsion, tapered, 44.5 rad/s), smallest MAC
+/// 0.986; 24 s in release on the 2-core machine lightly loaded, 57 s at load average 6, so the
+/// fine mesh is left to the bench binary.
 #[test]
 fn example_blades_fe_matches_galerkin_on_the_medium_mesh() {
     for name in BLADES {
