@@ -11,10 +11,10 @@ use modal::uniform_blade::{UniformBlade, UniformMode, cantilever_beta, uniform_b
 
 fn blade(stations: usize) -> modal::ModalModel {
     let b = UniformBlade {
-        length_m: 4.61,
+        length_m: bo105::BLADE_LENGTH_M,
         mass_per_length_kg_m: 6.5,
         polar_radius_of_gyration_m: 0.07,
-        rotor_speed_rad_s: 44.5,
+        rotor_speed_rad_s: bo105::ROTOR_SPEED_RAD_S,
         stations,
     };
     let m = |kind, f| UniformMode {
@@ -52,7 +52,7 @@ fn uniform_load_generalized_force_matches_hand_integral() {
         m_x: vec![t; n],
     };
     let f = generalized_forces(&model, &loads).unwrap();
-    let (l, m, k) = (4.61f64, 6.5f64, 0.07f64);
+    let (l, m, k) = (bo105::BLADE_LENGTH_M, 6.5f64, 0.07f64);
     let b = cantilever_beta(1);
     let sigma = (b.cosh() + b.cos()) / (b.sinh() + b.sin());
     let int_phi = (b.sinh() - b.sin() - sigma * (b.cosh() + b.cos() - 2.0)) / b;

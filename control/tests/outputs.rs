@@ -29,7 +29,8 @@ fn plant_with(outputs: OutputSelection) -> control::Result<ModalStateSpace> {
 fn span_station_outputs_interpolate_shapes() {
     let model = paper_plant(6.5, 0.07).unwrap();
     let tip = plant_with(OutputSelection::Tip).unwrap();
-    let at_tip = plant_with(OutputSelection::Station(4.61)).unwrap();
+    let tip_station = *model.span_m.last().unwrap();
+    let at_tip = plant_with(OutputSelection::Station(tip_station)).unwrap();
     assert!((&tip.c - &at_tip.c).amax() < 1e-12);
     let k = 20;
     let x = model.span_m[k];
@@ -164,7 +165,7 @@ fn uniform_blade_normalization() {
         .iter()
         .find(|m| m.kind == modal::ModeKind::Flap)
         .unwrap();
-    let expected = 2.0 / (6.5f64 * 4.61).sqrt();
+    let expected = 2.0 / (6.5f64 * bo105::BLADE_LENGTH_M).sqrt();
     assert!(
         (flap.tip.flap - expected).abs() / expected < 1e-3,
         "{} vs {expected}",

@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use control::lqr::{LqrWeights, design_lqr};
 use control::state_space::{ModalStateSpace, StateSpaceOptions};
-use fe_blade::{BeamReference, BladeDescription, BladeFeModel, FeSpec, MeshChoice, SolveOptions};
+use fe_blade::{BladeDescription, BladeFeModel, FeSpec, MeshChoice, SolveOptions};
 use modal::ModeKind;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -18,18 +18,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .nth(1)
         .unwrap_or_else(|| "coarse".into())
         .parse()?;
-    // The Bo 105 section (NACA 23012, [±45]s glass-epoxy shell, Rohacell and honeycomb core)
-    // and planform (l = 4.61 m, e1 = 0.30 m, untwisted).
-    let section = section::SectionSpec::default();
-    let props = section::analyze(&section)?.exact;
-    let blade = BladeDescription::uniform(
-        section,
-        0.0,
-        4.61,
-        0.30,
-        BeamReference::from(&props),
-        modal::DampingByKind::default(),
-    );
+    // The Bo 105 blade of the paper: NACA 23012, [±45]s glass-epoxy shell, Rohacell and
+    // honeycomb core, l = 4.61 m, e1 = 0.30 m, untwisted.
+    let blade = BladeDescription::bo105()?;
     let spec = FeSpec {
         mesh,
         ..FeSpec::default()

@@ -77,6 +77,27 @@ impl BladeDescription {
         }
     }
 
+    /// The Bo 105 blade of the reference paper, untwisted: l = 4.61 m and e₁ = 0.30 m of
+    /// Table 3 ([`bo105::BLADE_LENGTH_M`], [`bo105::ROOT_OFFSET_M`]), the default section
+    /// (NACA 23012, the [±45]s glass-epoxy shell of Table 1, the Rohacell and honeycomb core of
+    /// Table 2: [`SectionSpec::default`]), the beam reading about the shear centre of its
+    /// exact section analysis, and the damping ratios of §2.3.1
+    /// ([`DampingByKind::default`]). Every number is read from the `bo105` crate.
+    ///
+    /// Fails only if the section analysis fails ([`BladeFeError::Section`]).
+    pub fn bo105() -> Result<Self> {
+        let section = SectionSpec::default();
+        let props = section::analyze(&section)?.exact;
+        Ok(Self::uniform(
+            section,
+            0.0,
+            bo105::BLADE_LENGTH_M,
+            bo105::ROOT_OFFSET_M,
+            BeamReference::from(&props),
+            DampingByKind::default(),
+        ))
+    }
+
     /// The root station's section (the whole blade's when it is uniform).
     pub fn root_section(&self) -> &SectionSpec {
         &self.stations.stations[0].section

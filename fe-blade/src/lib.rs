@@ -27,21 +27,11 @@
 //! - [`convergence`]: the mesh ladder with Richardson extrapolation (paper Fig. 8).
 //!
 //! ```
-//! use fe_blade::{
-//!     BeamReference, BladeDescription, BladeFeModel, ElementChoice, FeSpec, MeshChoice, SolveOptions,
-//! };
+//! use fe_blade::{BladeDescription, BladeFeModel, ElementChoice, FeSpec, MeshChoice, SolveOptions};
 //!
-//! // The Bo 105 section (NACA 23012, [±45]s glass-epoxy shell, Rohacell and honeycomb core).
-//! let section = section::SectionSpec::default();
-//! let props = section::analyze(&section)?.exact;
-//! let blade = BladeDescription::uniform(
-//!     section,
-//!     0.0,  // pretwist, degrees
-//!     4.61, // length, m
-//!     0.30, // root offset, m
-//!     BeamReference::from(&props),
-//!     modal::DampingByKind::default(),
-//! );
+//! // The Bo 105 blade of the paper: NACA 23012, [±45]s glass-epoxy shell, Rohacell and
+//! // honeycomb core, l = 4.61 m, e₁ = 0.30 m, untwisted.
+//! let blade = BladeDescription::bo105()?;
 //! let spec = FeSpec {
 //!     mesh: "40x3x24".parse::<MeshChoice>()?, // contour 40, core 3, span 24: a tiny mesh
 //!     element: ElementChoice::C3d8i,

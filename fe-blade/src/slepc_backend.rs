@@ -262,20 +262,7 @@ impl BladeFeModel {
 mod tests {
     use crate::memory::MemoryEstimate;
     use crate::solve::{EigenBackend, SolveOptions};
-    use crate::{BeamReference, BladeDescription, BladeFeError, BladeFeModel, FeSpec, MeshChoice};
-
-    fn bo105() -> BladeDescription {
-        let section = section::SectionSpec::default();
-        let props = section::analyze(&section).expect("section").exact;
-        BladeDescription::uniform(
-            section,
-            0.0,
-            4.61,
-            0.30,
-            BeamReference::from(&props),
-            modal::DampingByKind::default(),
-        )
-    }
+    use crate::{BladeDescription, BladeFeError, BladeFeModel, FeSpec, MeshChoice};
 
     /// The SLEPc solve's estimate counts the ranks' factor (at least rotorfe's own L) and
     /// their matrices on top of the model, and a limit below it refuses the solve with
@@ -283,7 +270,7 @@ mod tests {
     /// does not exist: reaching it would be another error).
     #[test]
     fn a_slepc_solve_over_the_limit_is_refused_before_launching() {
-        let blade = bo105();
+        let blade = BladeDescription::bo105().expect("the Bo 105 section analyses");
         let spec = FeSpec {
             mesh: MeshChoice::Elements(300),
             ..FeSpec::default()

@@ -50,12 +50,11 @@ fn tapered(twist: f64) -> BladeDescription {
     let props = section::analyze(&stations.stations[0].section)
         .expect("section")
         .exact;
+    // The Bo 105's planform and damping.
     BladeDescription {
         stations,
-        length_m: 4.61,
-        root_offset_m: 0.30,
         reference: BeamReference::from(&props),
-        damping: modal::DampingByKind::default(),
+        ..blade()
     }
 }
 
@@ -159,7 +158,7 @@ fn mass_total_is_the_integral_of_the_stations() {
     let xs = &mesh.span_stations;
     let mut integral = 0.0;
     for p in 0..xs.len() - 1 {
-        let s_mid = (0.5 * (xs[p] + xs[p + 1]) - 0.30) / 4.61;
+        let s_mid = (0.5 * (xs[p] + xs[p + 1]) - b.root_offset_m) / b.length_m;
         let k = b.stations.interval(s_mid);
         let plane = |q: usize, w: f64| -> f64 {
             let quad = mesh.section.quads[q];
@@ -185,7 +184,7 @@ fn mass_total_is_the_integral_of_the_stations() {
         (total / integral - 1.0).abs() < 1e-10,
         "{total} vs {integral}"
     );
-    // the balance mass is 0.5 kg/m over 80 % of 4.61 m
+    // the balance mass is 0.5 kg/m over 80 % of the span
     assert!(m.material_names.iter().any(|n| n.contains("_nsm")));
     assert!(
         m.material_names.iter().any(|n| n == "shell")
@@ -279,10 +278,10 @@ fn tapered_blade_fe_matches_galerkin() {
         .map(|i| {
             let s = i as f64 / 8.0;
             let sec = b.stations.section_at(s).unwrap();
-            (s * 4.61, section::analyze(&sec).unwrap().exact)
+            (s * b.length_m, section::analyze(&sec).unwrap().exact)
         })
         .collect();
-    let beam = galerkin::Beam::from_sections(4.61, 0.30, &sections).unwrap();
+    let beam = galerkin::Beam::from_sections(b.length_m, b.root_offset_m, &sections).unwrap();
     let mesh = std::env::var("ROTORFE_LOFT_MESH").unwrap_or_else(|_| "40x3x48".into());
     let model = BladeFeModel::build(&b, &spec(&mesh)).unwrap();
     let fe = BladeFeModel::solve(&model, &SolveOptions::sweep(&[0.0, 44.5], 8)).unwrap();

@@ -74,10 +74,10 @@ fn uniform_blade_is_the_swept_mesh() {
         span_fraction: s,
         upper: u.clone(),
         lower: l.clone(),
-        chord: 0.27,
-        reference_chord_fraction: 0.25,
-        shell_thickness: 0.002,
-        core_split_chord_fraction: 0.25,
+        chord: plain.chord,
+        reference_chord_fraction: plain.reference_chord_fraction,
+        shell_thickness: plain.shell_thickness,
+        core_split_chord_fraction: plain.core_split_chord_fraction,
         trailing_edge_cut_thickness: None,
         twist_deg: tw,
     };
@@ -85,11 +85,11 @@ fn uniform_blade_is_the_swept_mesh() {
     let b = mesh_blade(&two).unwrap();
     assert_eq!(a.mesh, b.mesh);
     let section = mesh_section(&plain.section_spec()).unwrap();
-    let xs = fe_mesh::blade::span_stations(0.30, 4.61, 10, 0.5);
+    let xs = fe_mesh::blade::span_stations(plain.root_offset, plain.length, 10, 0.5);
     let n2 = section.nodes.len();
     assert_eq!(a.mesh.n_nodes(), n2 * 11);
     for (p, &x) in xs.iter().enumerate() {
-        let theta = (-8f64).to_radians() * (x - 0.30) / 4.61;
+        let theta = (-8f64).to_radians() * (x - plain.root_offset) / plain.length;
         for (i, q) in section.nodes.iter().enumerate() {
             let r = turn(*q, theta);
             let n = a.mesh.nodes[p * n2 + i];
@@ -150,7 +150,10 @@ fn tapered_blade_interpolates_between_stations() {
         .collect();
     for (k, st) in spec.stations.iter().enumerate() {
         let p = b.station_planes[k];
-        assert_eq!(b.span_stations[p], 0.30 + 4.61 * st.span_fraction);
+        assert_eq!(
+            b.span_stations[p],
+            spec.root_offset + spec.length * st.span_fraction
+        );
         assert_eq!(sections[k].quads, b.section.quads);
         for i in 0..n2 {
             let r = turn(sections[k].nodes[i], st.twist_deg.to_radians());
@@ -159,7 +162,7 @@ fn tapered_blade_interpolates_between_stations() {
         }
     }
     for p in 0..=12 {
-        let s = (b.span_stations[p] - 0.30) / 4.61;
+        let s = (b.span_stations[p] - spec.root_offset) / spec.length;
         let k = usize::from(p >= b.station_planes[1]);
         let (s0, s1) = (
             spec.stations[k].span_fraction,

@@ -68,3 +68,17 @@ fn control_geometry_and_airfoil_are_the_embedded_ones() {
     assert_eq!(c.lift_slope_per_rad, cfg.aero.lift_slope_per_rad);
     assert_eq!(c.cm, cfg.aero.moment_cm0);
 }
+
+/// `fe_blade::BladeDescription::bo105()` is the embedded configuration's blade exactly (its
+/// section, l and e₁ of Table 3, untwisted, the beam reading about the shear centre of the
+/// section's exact analysis, the damping of §2.3.1): the constructor and the TOML read the same
+/// `bo105` constants, and this test fails the day either stops.
+#[test]
+fn fe_blade_bo105_is_the_embedded_blade() {
+    let cfg = BladeConfig::bo105();
+    let props = section::analyze(&cfg.section).expect("section").exact;
+    let blade = fe_blade::BladeDescription::bo105().expect("the Bo 105 section analyses");
+    assert_eq!(blade, cfg.blade_description(&props));
+    assert_eq!(blade.length_m, bo105::BLADE_LENGTH_M);
+    assert_eq!(blade.root_offset_m, bo105::ROOT_OFFSET_M);
+}

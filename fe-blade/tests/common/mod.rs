@@ -2,21 +2,13 @@
 //! eigenvalue table.
 #![allow(dead_code)] // each test binary uses what it needs
 
-use fe_blade::{BeamReference, BladeDescription};
+use fe_blade::BladeDescription;
 
-/// The Bo 105 blade: the default section (NACA 23012, [±45]s glass-epoxy shell, Rohacell and
-/// honeycomb core), l = 4.61 m, e₁ = 0.30 m, untwisted.
+/// The Bo 105 blade of the paper, untwisted ([`BladeDescription::bo105`]: the default section,
+/// NACA 23012 with a [±45]s glass-epoxy shell and Rohacell and honeycomb core; l and e₁ of
+/// Table 3).
 pub fn blade() -> BladeDescription {
-    let section = section::SectionSpec::default();
-    let props = section::analyze(&section).expect("section").exact;
-    BladeDescription::uniform(
-        section,
-        0.0,
-        4.61,
-        0.30,
-        BeamReference::from(&props),
-        modal::DampingByKind::default(),
-    )
+    BladeDescription::bo105().expect("the Bo 105 section analyses")
 }
 
 /// The frequencies (Hz) of the "E I G E N V A L U E   O U T P U T" table of a ccx `.dat`

@@ -14,16 +14,17 @@ use fe_mesh::SectionSpec;
 
 /// The Bo 105-like section of the fe-mesh tests: NACA 0012 (`cambered` false) or NACA 23012
 /// (true) with 161 cosine-spaced stations per side, open trailing edge, chord 0.27 m, reference
-/// axis and Rohacell/honeycomb split at 25% chord, 2 mm shell of one layer, default cut h/2.
+/// axis and Rohacell/honeycomb split at 25% chord, 2 mm shell of one layer (the `bo105` crate's
+/// values), default cut h/2.
 pub fn spec(cambered: bool, contour: usize, core: usize) -> SectionSpec {
     let (upper, lower) = naca(160, cambered, false);
     SectionSpec {
         upper,
         lower,
-        chord: 0.27,
-        reference_chord_fraction: 0.25,
-        shell_thickness: 0.002,
-        core_split_chord_fraction: 0.25,
+        chord: bo105::CHORD_M,
+        reference_chord_fraction: bo105::REFERENCE_CHORD_FRACTION,
+        shell_thickness: bo105::SHELL_THICKNESS_M,
+        core_split_chord_fraction: bo105::CORE_SPLIT_CHORD_FRACTION,
         trailing_edge_cut_thickness: None,
         shell_layers: 1,
         contour,
