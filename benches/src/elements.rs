@@ -284,7 +284,8 @@ pub fn ccx_deck(
     let description = cfg.blade_description(study::pipeline::beam_section(&cfg, &analysis));
     let spec = description.mesh_spec(mesh.choice)?;
     let blade = fe_mesh::mesh_blade(&spec)?;
-    let mats = fe_blade::materials::material_constants(&cfg.section, &blade.mesh.material_names)?;
+    let mats =
+        fe_blade::materials::material_constants(&cfg.section, &fe_mesh::MaterialRegion::ALL)?;
     let deck = crate::calculix::blade_deck(&blade.mesh, &mats, element, n_modes, false)?;
     Ok((deck, blade.mesh.n_elements()))
 }

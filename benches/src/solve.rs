@@ -192,7 +192,7 @@ pub fn assembled_pencil(
     let description = cfg.blade_description(study::pipeline::beam_section(cfg, &analysis));
     let spec = description.mesh_spec(choice)?;
     let blade = fe_mesh::mesh_blade(&spec)?;
-    let mats = fe_blade::materials::materials(&cfg.section, &blade.mesh.material_names)?;
+    let mats = fe_blade::materials::materials(&cfg.section, &fe_mesh::MaterialRegion::ALL)?;
     let dofs = DofMap::from_mesh(&blade.mesh, &["root"])?;
     let asm = Assembler::new(&blade.mesh, &mats, kind, dofs)?;
     let k = asm.assemble_stiffness()?;

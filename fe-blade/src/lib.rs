@@ -10,6 +10,8 @@
 //! - [`spec`]: what to build ([`MeshChoice`], [`ElementChoice`], [`FeSpec`]), parsed once.
 //! - [`blade`]: the blade described ([`BladeDescription`], [`BeamReference`]).
 //! - [`materials`]: laminate → solid engineering constants.
+//! - [`material_id`]: the typed id of each material and element set ([`material_id::MaterialId`],
+//!   [`material_id::ElementRegion`]).
 //! - [`lofted`]: the materials of a lofted blade (per station interval, non-structural mass).
 //! - [`point_mass`]: point masses on the nodes of their brick by a rigid-section map.
 //! - [`model`]: [`BladeFeModel`]: `build` once, [`BladeFeModel::solve`] many times, and the
@@ -52,6 +54,7 @@ pub mod blade;
 pub mod convergence;
 pub mod error;
 pub mod lofted;
+pub mod material_id;
 pub mod materials;
 pub mod memory;
 pub mod memory_limit;

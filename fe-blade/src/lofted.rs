@@ -42,10 +42,8 @@ use section::SectionSpec;
 
 use crate::blade::BladeDescription;
 use crate::error::{BladeFeError, Result};
+use crate::material_id::{ElementRegion, MaterialId};
 use crate::materials::{lower_shell_constants, material_constants};
-
-/// The name of the lower skin's material and element set (module docs).
-pub const LOWER_SHELL: &str = "shell_lower";
 
 /// Whether two sections have the same materials (shell plies and their materials, core
 /// materials and Poisson ratio): the parts an interval takes from its lower station.
@@ -78,16 +76,13 @@ pub fn element_volume(mesh: &fe_mesh::Mesh, e: usize) -> f64 {
 }
 
 /// Relabels the mesh's materials by interval lay-up and non-structural mass (module docs) and
-/// gives the constants of every material, in the order of the new `material_names`.
+/// gives the constants of every material, in the order of the new `material_names`, each
+/// named by its [`MaterialId`].
 pub fn lofted_materials(
     blade: &BladeDescription,
     mesh: &mut BladeMesh,
 ) -> Result<Vec<InpMaterial>> {
     let stations = &blade.stations.stations;
-    let regions: Vec<String> = MaterialRegion::ALL
-        .iter()
-        .map(|r| r.name().to_string())
-        .collect();
     // the material group of each station: the first station with the same materials
     let group: Vec<usize> = (0..stations.len())
         .map(|k| {
@@ -96,19 +91,17 @@ pub fn lofted_materials(
                 .unwrap_or(k)
         })
         .collect();
-    let mut names: Vec<String> = Vec::new();
-    let mut constants: Vec<InpMaterial> = Vec::new();
+    let mut materials = Materials::default();
     let mut base_of = vec![[usize::MAX; 3]; stations.len()];
     for &g in &group[..stations.len() - 1] {
         if base_of[g][0] == usize::MAX {
-            let mats = material_constants(&stations[g].section, &regions)?;
-            for (r, mut m) in mats.into_iter().enumerate() {
-                if g > 0 {
-                    m.name = format!("{}_s{g}", m.name);
-                }
-                base_of[g][r] = names.len();
-                names.push(m.name.clone());
-                constants.push(m);
+            let mats = material_constants(&stations[g].section, &MaterialRegion::ALL)?;
+            for (region, m) in MaterialRegion::ALL.into_iter().zip(mats) {
+                let id = MaterialId {
+                    station: g,
+                    ..MaterialId::root(region.into())
+                };
+                base_of[g][region.index()] = materials.push(id, m);
             }
         }
     }
@@ -116,13 +109,12 @@ pub fn lofted_materials(
     let mut lower_of = vec![None; stations.len()];
     for &g in &group[..stations.len() - 1] {
         if lower_of[g].is_none() && stations[g].section.has_lower_skin() {
-            let mut m = lower_shell_constants(&stations[g].section)?;
-            if g > 0 {
-                m.name = format!("{}_s{g}", m.name);
-            }
-            lower_of[g] = Some(names.len());
-            names.push(m.name.clone());
-            constants.push(m);
+            let id = MaterialId {
+                station: g,
+                ..MaterialId::root(ElementRegion::LowerSkin)
+            };
+            let m = lower_shell_constants(&stations[g].section)?;
+            lower_of[g] = Some(materials.push(id, m));
         }
     }
     let sides = mesh.section.shell_sides();
@@ -140,30 +132,40 @@ pub fn lofted_materials(
             _ => base_of[g][region],
         };
     }
-    add_nonstructural_mass(blade, mesh, &mut names, &mut constants)?;
+    add_nonstructural_mass(blade, mesh, &mut materials)?;
     let m = &mut mesh.mesh;
-    m.material_names = names;
-    // element sets: one per region (all intervals), as the uniform mesh has
-    for (r, region) in regions.iter().enumerate() {
-        let set: Vec<usize> = (0..m.elements.len())
-            .filter(|&e| {
-                let base = constants[m.element_material[e]].name.as_str();
-                base.split('_').next() == Some(regions[r].as_str())
-            })
+    m.material_names = materials.constants.iter().map(|c| c.name.clone()).collect();
+    // element sets: one per region (all intervals), as the uniform mesh has, and the lower
+    // skin's when there is one
+    let has_lower = lower_of.iter().any(Option::is_some);
+    for set in ElementRegion::ALL {
+        if set == ElementRegion::LowerSkin && !has_lower {
+            continue;
+        }
+        let members: Vec<usize> = (0..m.elements.len())
+            .filter(|&e| materials.ids[m.element_material[e]].region.is_in(set))
             .collect();
-        m.element_sets.insert(region.clone(), set);
+        m.element_sets.insert(set.set_name().to_string(), members);
     }
-    if lower_of.iter().any(Option::is_some) {
-        let set: Vec<usize> = (0..m.elements.len())
-            .filter(|&e| {
-                constants[m.element_material[e]]
-                    .name
-                    .starts_with(LOWER_SHELL)
-            })
-            .collect();
-        m.element_sets.insert(LOWER_SHELL.to_string(), set);
+    Ok(materials.constants)
+}
+
+/// The materials of a lofted blade as they are made: each one's id and constants (named by
+/// the id), in material-index order.
+#[derive(Default)]
+struct Materials {
+    ids: Vec<MaterialId>,
+    constants: Vec<InpMaterial>,
+}
+
+impl Materials {
+    /// Adds material `id` with the constants `m` (renamed by `id`); returns its index.
+    fn push(&mut self, id: MaterialId, mut m: InpMaterial) -> usize {
+        m.name = id.name();
+        self.ids.push(id);
+        self.constants.push(m);
+        self.constants.len() - 1
     }
-    Ok(constants)
 }
 
 /// Raises the density of the strip of elements under each non-structural mass, layer by layer
@@ -171,8 +173,7 @@ pub fn lofted_materials(
 fn add_nonstructural_mass(
     blade: &BladeDescription,
     mesh: &mut BladeMesh,
-    names: &mut Vec<String>,
-    constants: &mut Vec<InpMaterial>,
+    materials: &mut Materials,
 ) -> Result<()> {
     let st = &blade.stations;
     let nq = mesh.section.quads.len();
@@ -216,13 +217,15 @@ fn add_nonstructural_mass(
             let id = match copy_of.iter().find(|(b, _)| *b == base) {
                 Some(&(_, id)) => id,
                 None => {
-                    let mut m = constants[base].clone();
-                    m.name = format!("{}_nsm{p}", m.name);
+                    let mut m = materials.constants[base].clone();
                     m.density += added;
-                    names.push(m.name.clone());
-                    constants.push(m);
-                    copy_of.push((base, constants.len() - 1));
-                    constants.len() - 1
+                    let id = MaterialId {
+                        nonstructural_layer: Some(p),
+                        ..materials.ids[base]
+                    };
+                    let id = materials.push(id, m);
+                    copy_of.push((base, id));
+                    id
                 }
             };
             mesh.mesh.element_material[e] = id;

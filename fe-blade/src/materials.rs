@@ -45,6 +45,7 @@ use section::SectionSpec;
 use section::laminate::Laminate;
 
 use crate::error::Result;
+use crate::material_id::ElementRegion;
 
 /// The shell's 6×6 compliance in fe-mesh's shell element frame (1 = span, 2 = clockwise
 /// contour tangent, 3 = outward normal; Voigt 11, 22, 33, 12, 13, 23, fe-core's order) from
@@ -116,8 +117,9 @@ fn shell_elastic(section: &SectionSpec, lam: &Laminate) -> Result<Elastic> {
     })
 }
 
-/// The material constants of each mesh material (the names of the [`MaterialRegion`]s
-/// `shell`, `rohacell`, `honeycomb`, in the order of `names`; another name is an error).
+/// The material constants of each section region, in the order of `regions` (named by
+/// [`MaterialRegion::name`]; a mesh of the section has its materials in the order of
+/// [`MaterialRegion::ALL`]).
 ///
 /// The shell is the laminate homogenized (module docs): for a balanced lay-up in-plane
 /// engineering constants from the laminate's A matrix (1 = span, 2 = contour tangent;
@@ -125,13 +127,16 @@ fn shell_elastic(section: &SectionSpec, lam: &Laminate) -> Result<Elastic> {
 /// G13 = G23 = ply G12, ν13 = ν23 = ply ν12; for an unbalanced one the monoclinic stiffness
 /// with the same transverse constants ([`shell_compliance`]). The cores are isotropic with the
 /// configured Poisson ratio.
-pub fn material_constants(section: &SectionSpec, names: &[String]) -> Result<Vec<InpMaterial>> {
+pub fn material_constants(
+    section: &SectionSpec,
+    regions: &[MaterialRegion],
+) -> Result<Vec<InpMaterial>> {
     let lam = section.laminate()?;
     let core = &section.core;
-    names
+    regions
         .iter()
-        .map(|name| {
-            let (density, elastic) = match name.parse::<MaterialRegion>()? {
+        .map(|&region| {
+            let (density, elastic) = match region {
                 MaterialRegion::Shell => (lam.density(), shell_elastic(section, &lam)?),
                 MaterialRegion::Rohacell => (
                     core.rohacell.density,
@@ -149,7 +154,7 @@ pub fn material_constants(section: &SectionSpec, names: &[String]) -> Result<Vec
                 ),
             };
             Ok(InpMaterial {
-                name: name.clone(),
+                name: region.name().to_string(),
                 density,
                 elastic,
             })
@@ -157,21 +162,23 @@ pub fn material_constants(section: &SectionSpec, names: &[String]) -> Result<Vec
         .collect()
 }
 
-/// The constants of the lower skin's shell material (`shell_lower`, [`crate::lofted`]): the
-/// lower skin's laminate (`section::SectionSpec::lower_laminate`) homogenized as the shell of
-/// [`material_constants`] (same transverse constants, from `shell.material`).
+/// The constants of the lower skin's shell material ([`ElementRegion::LowerSkin`],
+/// [`crate::lofted`]): the lower skin's laminate (`section::SectionSpec::lower_laminate`)
+/// homogenized as the shell of [`material_constants`] (same transverse constants, from
+/// `shell.material`).
 pub fn lower_shell_constants(section: &SectionSpec) -> Result<InpMaterial> {
     let lam = section.lower_laminate()?;
     Ok(InpMaterial {
-        name: crate::lofted::LOWER_SHELL.to_string(),
+        name: ElementRegion::LowerSkin.set_name().to_string(),
         density: lam.density(),
         elastic: shell_elastic(section, &lam)?,
     })
 }
 
-/// The FE materials, in the order of `names`, from [`material_constants`].
-pub fn materials(section: &SectionSpec, names: &[String]) -> Result<Vec<Material>> {
-    materials_from_constants(material_constants(section, names)?)
+/// The FE materials of the section regions, in the order of `regions`, from
+/// [`material_constants`].
+pub fn materials(section: &SectionSpec, regions: &[MaterialRegion]) -> Result<Vec<Material>> {
+    materials_from_constants(material_constants(section, regions)?)
 }
 
 /// The FE materials of a list of material constants (the deck's), in its order.
@@ -200,12 +207,6 @@ pub fn materials_from_constants(constants: Vec<InpMaterial>) -> Result<Vec<Mater
 mod tests {
     use super::*;
 
-    fn names() -> Vec<String> {
-        ["shell", "rohacell", "honeycomb"]
-            .map(String::from)
-            .to_vec()
-    }
-
     /// The Bo 105's balanced [45/−45/−45/45] shell keeps the orthotropic engineering constants
     /// (A16 = A26 = 0 exactly, so every existing result is the same), and the monoclinic
     /// compliance of [`shell_compliance`] is that material's compliance to 1e-12 relative
@@ -215,7 +216,7 @@ mod tests {
         let spec = SectionSpec::default();
         let lam = spec.laminate().unwrap();
         assert!(is_membrane_orthotropic(&lam));
-        let mats = materials(&spec, &names()).unwrap();
+        let mats = materials(&spec, &MaterialRegion::ALL).unwrap();
         let Material::Orthotropic(o) = mats[0] else {
             panic!("the Bo 105 shell must stay orthotropic: {:?}", mats[0]);
         };
@@ -235,7 +236,7 @@ mod tests {
         spec.shell.plies_deg = vec![20.0; 4];
         let lam = spec.laminate().unwrap();
         assert!(!is_membrane_orthotropic(&lam));
-        let mats = materials(&spec, &names()).unwrap();
+        let mats = materials(&spec, &MaterialRegion::ALL).unwrap();
         let Material::Anisotropic(m) = mats[0] else {
             panic!("expected a monoclinic shell: {:?}", mats[0]);
         };

@@ -13,6 +13,7 @@ use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;
 use fe_core::element::MassKind;
 use fe_core::material::{Anisotropic, Material};
+use fe_mesh::MaterialRegion;
 
 fn frequencies(model: &BladeFeModel, mats: &[Material]) -> (Vec<f64>, Vec<f64>) {
     let mesh = &model.mesh().mesh;
@@ -43,9 +44,16 @@ fn balanced_shell_is_orthotropic_and_the_monoclinic_path_agrees() {
         ..FeSpec::default()
     };
     let model = BladeFeModel::build(&b, &spec).expect("model");
+    // the uniform blade's materials are the section's regions, in their order
     let names = &model.mesh().mesh.material_names;
-    let ortho = materials(b.root_section(), names).expect("materials");
-    let shell = names.iter().position(|n| n == "shell").expect("a shell");
+    assert!(
+        MaterialRegion::ALL
+            .iter()
+            .map(|r| r.name())
+            .eq(names.iter().map(String::as_str))
+    );
+    let ortho = materials(b.root_section(), &MaterialRegion::ALL).expect("materials");
+    let shell = MaterialRegion::Shell.index();
     let Material::Orthotropic(o) = ortho[shell] else {
         panic!(
             "the balanced shell must stay orthotropic: {:?}",

@@ -23,6 +23,7 @@ use fe_blade::materials::material_constants;
 use fe_blade::{
     BeamReference, BladeDescription, BladeFeModel, ElementChoice, FeSpec, MeshChoice, SolveOptions,
 };
+use fe_mesh::MaterialRegion;
 use fe_mesh::inp::{Elastic, InpElementType, InpOptions, inp_string};
 
 /// The largest relative difference rotorfe − ccx over the first `n` modes of `b` on `mesh`,
@@ -35,7 +36,7 @@ fn max_gap(b: &BladeDescription, mesh: &str, n: usize) -> Option<f64> {
     };
     let model = BladeFeModel::build(b, &spec).expect("model");
     let m = &model.mesh().mesh;
-    let mats = material_constants(b.root_section(), &m.material_names).expect("materials");
+    let mats = material_constants(b.root_section(), &MaterialRegion::ALL).expect("materials");
     assert!(matches!(mats[0].elastic, Elastic::Anisotropic { .. }));
     let deck = inp_string(
         m,

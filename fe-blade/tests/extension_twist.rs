@@ -53,6 +53,7 @@ use fe_core::assembly::Assembler;
 use fe_core::dofs::DofMap;
 use fe_core::element::MassKind;
 use fe_core::material::{Anisotropic, Material};
+use fe_mesh::MaterialRegion;
 use modal::ModeKind;
 use section::SectionSpec;
 use section::anisotropic::ClassicalStiffness;
@@ -142,7 +143,7 @@ fn fe_torsion_1(model: &BladeFeModel, mats: &[Material]) -> f64 {
 }
 
 /// The shell with K_et removed (module docs (c)): S16 = S26 = 0, S11 and S66 reduced.
-fn decoupled_materials(b: &BladeDescription, names: &[String]) -> Vec<Material> {
+fn decoupled_materials(b: &BladeDescription) -> Vec<Material> {
     let lam = b.root_section().laminate().expect("laminate");
     let mut s = shell_compliance(b.root_section(), &lam);
     let (s11, s16, s66) = (s[(0, 0)], s[(0, 3)], s[(3, 3)]);
@@ -154,12 +155,8 @@ fn decoupled_materials(b: &BladeDescription, names: &[String]) -> Vec<Material> 
     let shell = Material::Anisotropic(
         Anisotropic::from_compliance("shell (K_et removed)", s, lam.density()).expect("material"),
     );
-    let mut mats = materials(b.root_section(), names).expect("materials");
-    for (m, name) in mats.iter_mut().zip(names) {
-        if name == "shell" {
-            *m = shell;
-        }
-    }
+    let mut mats = materials(b.root_section(), &MaterialRegion::ALL).expect("materials");
+    mats[MaterialRegion::Shell.index()] = shell;
     mats
 }
 
@@ -264,12 +261,19 @@ fn cus_blade_extension_twist_section_beam_and_fe_agree() {
     }
 
     // (c) first torsion frequency at rest, coupled and with K_et removed
+    // the uniform blade's materials are the section's regions, in their order
     let names = &model.mesh().mesh.material_names;
+    assert!(
+        MaterialRegion::ALL
+            .iter()
+            .map(|r| r.name())
+            .eq(names.iter().map(String::as_str))
+    );
     let fe_c = fe_torsion_1(
         &model,
-        &materials(b.root_section(), names).expect("materials"),
+        &materials(b.root_section(), &MaterialRegion::ALL).expect("materials"),
     );
-    let fe_d = fe_torsion_1(&model, &decoupled_materials(&b, names));
+    let fe_d = fe_torsion_1(&model, &decoupled_materials(&b));
     let gb_c = beam_torsion_1(&coupled);
     let gb_d = beam_torsion_1(&beam(&b, &k, 0.0));
     let (shift_fe, shift_beam) = (fe_c / fe_d - 1.0, gb_c / gb_d - 1.0);

@@ -228,7 +228,7 @@ fn peer(args: &Args) -> Result<(PeerReport, bool), BenchError> {
         let spec = description.mesh_spec(choice)?;
         let blade = fe_mesh::mesh_blade(&spec)?;
         let mats =
-            fe_blade::materials::material_constants(&cfg.section, &blade.mesh.material_names)?;
+            fe_blade::materials::material_constants(&cfg.section, &fe_mesh::MaterialRegion::ALL)?;
         let deck = calculix::blade_deck(&blade.mesh, &mats, element, args.nmodes, args.ccx_shapes)?;
         let path = ccx_dir.join("job.inp");
         std::fs::write(&path, &deck)
