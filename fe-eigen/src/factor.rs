@@ -7,8 +7,10 @@
 //! By Sylvester's law of inertia the number of negative pivots of D equals the number of
 //! eigenvalues of K x = λ M x below σ when M is positive definite (the Sturm-sequence count).
 //!
-//! This file holds the options, the statistics and the analysis; its submodule `numeric`
-//! the numeric factorization and the block solves of [`ShiftedFactor`].
+//! This file holds the symbolic analysis; its submodules `options` the options and
+//! statistics ([`FactorOptions`], [`FactorStats`], [`FactorizationBytes`]), `scalar` the
+//! factor's scalar ([`FactorScalar`]: f64 or f32), and `numeric` the numeric factorization and
+//! the block solves of [`ShiftedFactor`].
 
 use std::sync::{Arc, Mutex, Weak};
 use std::time::Instant;
@@ -20,171 +22,18 @@ use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
     factorize_symbolic_cholesky,
 };
-use faer::traits::RealField;
 use faer::{Par, Side, Spec};
 
 use crate::error::EigenError;
-use crate::ordering::{Ordering, OrderingKind, inverse_permutation, metis_nested_dissection_lower};
+use crate::ordering::{Ordering, inverse_permutation, metis_nested_dissection_lower};
 use crate::pencil::{CscPattern, SymmetricCsc, SymmetricPencil};
 
 mod numeric;
+mod options;
+mod scalar;
 pub use numeric::ShiftedFactor;
-
-/// Which of faer's two numeric kernels to use.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub enum FactorKernel {
-    /// faer decides from the flop / nnz ratio (supernodal for 2D/3D meshes).
-    #[default]
-    Auto,
-    /// Always supernodal (dense blocks; fastest in 3D).
-    Supernodal,
-    /// Always simplicial (column by column; fine for very sparse factors).
-    Simplicial,
-}
-
-/// Options of the shifted factorization.
-#[derive(Debug, Clone)]
-pub struct FactorOptions {
-    /// Fill-reducing ordering (default AMD).
-    pub ordering: Ordering,
-    /// Numeric kernel (default: faer's automatic choice).
-    pub kernel: FactorKernel,
-    /// A pivot d_j with |d_j| ≤ `pivot_tolerance` · max_j |(K − σM)_jj| is treated as zero:
-    /// σ is then numerically an eigenvalue and [`EigenError::SingularShift`] is returned.
-    /// Default 1e-13.
-    pub pivot_tolerance: f64,
-    /// Use rayon parallelism in faer's numeric factorization (default true).
-    pub parallel: bool,
-    /// Use rayon parallelism in the per-iteration kernels: faer's triangular solves and the
-    /// Lanczos' dense basis products (default false: measured on a 64k 3D Laplacian with
-    /// METIS, sequential solves were 1.5-3× faster than parallel ones for 1-8 right-hand
-    /// sides, see the `solve_blocks` example).
-    pub parallel_solve: bool,
-    /// Without `parallel_solve`, solve a block of right-hand sides as column groups on the
-    /// rayon threads (one group per thread, each a sequential pass over L; default true).
-    /// Each group reads the whole factor, so this trades memory traffic for the idle cores of
-    /// the sequential solve: on the 2-core box the 8-column Lanczos block solves were 10-23 %
-    /// faster (fine Bo 105 mesh at rest, 11 block solves: 4.46 and 4.74 s → 3.96 and 4.09 s;
-    /// medium 8-speed sweep: 0.39 → 0.30-0.35 s per speed), interleaved runs. One thread or
-    /// one column: the plain sequential solve.
-    pub split_block_solves: bool,
-}
-
-impl Default for FactorOptions {
-    fn default() -> Self {
-        Self {
-            ordering: Ordering::Amd,
-            kernel: FactorKernel::Auto,
-            pivot_tolerance: 1e-13,
-            parallel: true,
-            parallel_solve: false,
-            split_block_solves: true,
-        }
-    }
-}
-
-/// Size and cost figures of the symbolic factorization, for reports.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FactorStats {
-    /// Problem size n.
-    pub n: usize,
-    /// Stored entries of the lower triangle of the union pattern of K and M (incl. diagonal).
-    pub nnz_lower: usize,
-    /// Entries of L (lower triangle incl. diagonal), Σ_j c_j.
-    pub nnz_l: usize,
-    /// Floating-point operations of one numeric LDLᵀ, Σ_j [η_j(η_j + 1) + η_j] with
-    /// η_j = c_j − 1 the off-diagonal count of column j of L (rank-one updates + divisions).
-    pub flops: f64,
-    /// Bytes of the numeric factor values (supernodal blocks stored dense).
-    pub factor_bytes: usize,
-    /// "supernodal" or "simplicial".
-    pub kernel: &'static str,
-    /// Number of supernodes (0 for simplicial).
-    pub supernodes: usize,
-    /// Ordering used (displayed "amd", "metis", ...).
-    pub ordering: OrderingKind,
-    /// Wall-clock seconds of the ordering.
-    pub ordering_seconds: f64,
-    /// Wall-clock seconds of the symbolic factorization (including AMD when used).
-    pub symbolic_seconds: f64,
-}
-
-/// The memory of one numeric factorization, bytes ([`PencilSymbolic::factorization_bytes`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FactorizationBytes {
-    /// The factor's values, kept while the factor lives.
-    pub factor: usize,
-    /// The values of K − σM on the union pattern, freed when the factorization returns.
-    pub values: usize,
-    /// faer's workspace, freed when the factorization returns.
-    pub workspace: usize,
-}
-
-impl FactorizationBytes {
-    /// The peak while factorizing: factor + values + workspace.
-    pub fn peak(&self) -> usize {
-        self.factor + self.values + self.workspace
-    }
-}
-
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f64 {}
-    impl Sealed for f32 {}
-}
-
-/// The scalar of a numeric factorization: `f64` (the shift-invert operator, and the default
-/// everywhere) or `f32` (a Sturm count at half the factor's bytes and 0.6-0.75 of its time on
-/// the blade meshes; its inertia is trusted only after the a-posteriori check of
-/// [`crate::sturm`]).
-///
-/// K − σM is always formed in f64 and rounded once per entry to the factor's scalar.
-pub trait FactorScalar: RealField + Copy + Send + Sync + sealed::Sealed {
-    /// "double" or "single", for reports.
-    const NAME: &'static str;
-    /// Rounds an f64 to this scalar (round to nearest).
-    fn from_f64(x: f64) -> Self;
-    /// Widens this scalar to f64 (exact).
-    fn to_f64(self) -> f64;
-    /// Converts a vector of f64 values, reusing the allocation when this scalar is f64.
-    fn from_f64_vec(v: Vec<f64>) -> Vec<Self>;
-    /// A spare f64 factor's storage as this scalar's, when this scalar is f64 (else it is
-    /// handed back).
-    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>>;
-}
-
-impl FactorScalar for f64 {
-    const NAME: &'static str = "double";
-    fn from_f64(x: f64) -> Self {
-        x
-    }
-    fn to_f64(self) -> f64 {
-        self
-    }
-    fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
-        v
-    }
-    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>> {
-        Ok(v)
-    }
-}
-
-impl FactorScalar for f32 {
-    const NAME: &'static str = "single";
-    fn from_f64(x: f64) -> Self {
-        x as f32
-    }
-    fn to_f64(self) -> f64 {
-        f64::from(self)
-    }
-    fn from_f64_vec(v: Vec<f64>) -> Vec<Self> {
-        v.into_iter().map(|x| x as f32).collect()
-    }
-    fn from_spare(v: Vec<f64>) -> Result<Vec<Self>, Vec<f64>> {
-        Err(v)
-    }
-}
-
+pub use options::{FactorKernel, FactorOptions, FactorStats, FactorizationBytes};
+pub use scalar::FactorScalar;
 /// Counts of the signs of the pivots of D in K − σM = P L D Lᵀ Pᵀ (Sylvester's inertia).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Inertia {
