@@ -3,7 +3,7 @@
 //! offset), the reference for reading FE modes as beam modes, and the damping assigned to each
 //! mode family.
 
-use fe_mesh::{BladeMeshSpec, LoftStation, MeshDivisions};
+use fe_mesh::{BladeMeshSpec, LoftStation, MeshDivisions, SectionGeometry};
 use modal::DampingByKind;
 use section::{BladeStations, SectionProperties, SectionSpec};
 
@@ -156,8 +156,6 @@ impl BladeDescription {
     /// The blade mesh specification for `choice` (profiles from the stations' airfoils; the
     /// size presets are computed on the root section).
     pub fn mesh_spec(&self, choice: MeshChoice) -> Result<BladeMeshSpec> {
-        let root = self.root_section();
-        let foil = root.airfoil()?;
         let uniform = self.is_uniform_linear();
         let stations = if uniform {
             Vec::new()
@@ -166,27 +164,16 @@ impl BladeDescription {
                 .stations
                 .iter()
                 .map(|st| {
-                    let foil = st.section.airfoil()?;
                     Ok(LoftStation {
                         span_fraction: st.span_fraction,
-                        upper: foil.upper(),
-                        lower: foil.lower(),
-                        chord: st.section.chord,
-                        reference_chord_fraction: st.section.reference_chord_fraction,
-                        shell_thickness: st.section.shell.thickness,
-                        core_split_chord_fraction: st.section.core.split_chord_fraction,
-                        trailing_edge_cut_thickness: None,
+                        section: mesh_geometry(&st.section)?,
                         twist_deg: st.twist_deg,
                     })
                 })
                 .collect::<Result<Vec<_>>>()?
         };
         let mut spec = BladeMeshSpec {
-            upper: foil.upper(),
-            lower: foil.lower(),
-            chord: root.chord,
-            reference_chord_fraction: root.reference_chord_fraction,
-            shell_thickness: root.shell.thickness,
+            section: mesh_geometry(self.root_section())?,
             length: self.length_m,
             root_offset: self.root_offset_m,
             twist_deg: if uniform {
@@ -194,8 +181,6 @@ impl BladeDescription {
             } else {
                 0.0
             },
-            core_split_chord_fraction: root.core.split_chord_fraction,
-            trailing_edge_cut_thickness: None,
             divisions: PLACEHOLDER_DIVISIONS,
             stations,
         };
@@ -248,6 +233,21 @@ impl BladeDescription {
             None => Ok(()),
         }
     }
+}
+
+/// The mesher's geometry of a section: its airfoil's upper and lower surfaces, chord,
+/// reference axis, shell thickness and core split, with the mesher's own trailing-edge cut.
+fn mesh_geometry(section: &SectionSpec) -> Result<SectionGeometry> {
+    let foil = section.airfoil()?;
+    Ok(SectionGeometry {
+        upper: foil.upper(),
+        lower: foil.lower(),
+        chord: section.chord,
+        reference_chord_fraction: section.reference_chord_fraction,
+        shell_thickness: section.shell.thickness,
+        core_split_chord_fraction: section.core.split_chord_fraction,
+        trailing_edge_cut_thickness: None,
+    })
 }
 
 /// Divisions the specification carries until the choice's own replace them (the presets and

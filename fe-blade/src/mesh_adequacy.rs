@@ -135,7 +135,12 @@ fn longest_span_element(d: &MeshDivisions, length_m: f64) -> f64 {
 /// The shell-aspect rule on a mesh specification, before meshing: the longest span element
 /// over the shell layer thickness h/n_t against [`max_shell_aspect`].
 pub fn check_mesh(spec: &BladeMeshSpec, element: ElementChoice) -> Vec<MeshWarning> {
-    check_divisions(&spec.divisions, spec.length, spec.shell_thickness, element)
+    check_divisions(
+        &spec.divisions,
+        spec.length,
+        spec.section.shell_thickness,
+        element,
+    )
 }
 
 /// [`check_mesh`] from the divisions `d`, the blade length and the shell thickness, m.

@@ -111,7 +111,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let area: f64 = (0..mesh.material_names.len())
         .map(|m| blade.section.material_area(m))
         .sum();
-    let naca_area = 0.68508 * 0.12 * spec.chord * spec.chord;
+    let naca_area = 0.68508 * 0.12 * spec.section.chord * spec.section.chord;
     println!(
         "  total      {area:>10.4e} m^2   (NACA thickness integral {naca_area:.4e} m^2, {:+.2}%)",
         100.0 * (area / naca_area - 1.0)

@@ -12,6 +12,7 @@ pub use crate::presets::{
     MAX_SHELL_SPAN_ASPECT, MIN_CONTOUR_EDGES, MeshPreset, divisions_for_target,
 };
 use crate::quality::MeshQuality;
+use crate::section_geometry::SectionGeometry;
 use crate::section_mesh::{SectionMesh, SectionSpec};
 
 /// Mesh divisions of the blade.
@@ -38,16 +39,10 @@ fn uniform_grading() -> f64 {
 /// Everything needed to mesh a blade. Lengths in m, angles in degrees where the name says so.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BladeMeshSpec {
-    /// Upper outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub upper: Vec<[f64; 2]>,
-    /// Lower outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub lower: Vec<[f64; 2]>,
-    /// Chord c, m (Bo 105: 0.27).
-    pub chord: f64,
-    /// Chord fraction of the reference axis from the leading edge (0.25).
-    pub reference_chord_fraction: f64,
-    /// Shell thickness h, m (0.002).
-    pub shell_thickness: f64,
+    /// The section geometry of the uniform blade (outer profile, chord, reference axis, shell
+    /// thickness, core split, trailing-edge cut).
+    #[serde(flatten)]
+    pub section: SectionGeometry,
     /// Blade length l, m (4.61).
     pub length: f64,
     /// Root offset e₁, m (0.30): the root section is at X = e₁.
@@ -55,12 +50,6 @@ pub struct BladeMeshSpec {
     /// Linear twist from root to tip, degrees, nose-up positive about +X (0 = untwisted).
     #[serde(default)]
     pub twist_deg: f64,
-    /// Chord fraction of the Rohacell/honeycomb split (0.25).
-    pub core_split_chord_fraction: f64,
-    /// Core thickness at which the core is cut for the solid trailing-edge wedge, m
-    /// (`None`: h/2; see [`crate::section_mesh`]).
-    #[serde(default)]
-    pub trailing_edge_cut_thickness: Option<f64>,
     /// Divisions.
     pub divisions: MeshDivisions,
     /// The blade's stations, root to tip, when its section changes along the span ([`crate::loft`]);
@@ -76,16 +65,18 @@ impl BladeMeshSpec {
     /// given profile polylines and divisions.
     pub fn bo105(upper: Vec<[f64; 2]>, lower: Vec<[f64; 2]>, divisions: MeshDivisions) -> Self {
         BladeMeshSpec {
-            upper,
-            lower,
-            chord: bo105::CHORD_M,
-            reference_chord_fraction: bo105::REFERENCE_CHORD_FRACTION,
-            shell_thickness: bo105::SHELL_THICKNESS_M,
+            section: SectionGeometry {
+                upper,
+                lower,
+                chord: bo105::CHORD_M,
+                reference_chord_fraction: bo105::REFERENCE_CHORD_FRACTION,
+                shell_thickness: bo105::SHELL_THICKNESS_M,
+                core_split_chord_fraction: bo105::CORE_SPLIT_CHORD_FRACTION,
+                trailing_edge_cut_thickness: None,
+            },
             length: bo105::BLADE_LENGTH_M,
             root_offset: bo105::ROOT_OFFSET_M,
             twist_deg: 0.0,
-            core_split_chord_fraction: bo105::CORE_SPLIT_CHORD_FRACTION,
-            trailing_edge_cut_thickness: None,
             divisions,
             stations: Vec::new(),
         }
@@ -93,18 +84,7 @@ impl BladeMeshSpec {
 
     /// The cross-section part of the spec.
     pub fn section_spec(&self) -> SectionSpec {
-        SectionSpec {
-            upper: self.upper.clone(),
-            lower: self.lower.clone(),
-            chord: self.chord,
-            reference_chord_fraction: self.reference_chord_fraction,
-            shell_thickness: self.shell_thickness,
-            core_split_chord_fraction: self.core_split_chord_fraction,
-            trailing_edge_cut_thickness: self.trailing_edge_cut_thickness,
-            shell_layers: self.divisions.shell_layers,
-            contour: self.divisions.contour,
-            core_thickness: self.divisions.core_thickness,
-        }
+        self.section.with_divisions(&self.divisions)
     }
 }
 
@@ -176,7 +156,7 @@ pub fn span_stations(root_offset: f64, length: f64, n: usize, grading: f64) -> V
 /// Frames (rows): 1 = +X (span); for shell elements 2 = contour tangent n × X and
 /// 3 = outward shell normal n, rotated with the section's twist; core elements get the identity.
 pub fn mesh_blade(spec: &BladeMeshSpec) -> Result<BladeMesh> {
-    for (field, v) in [("length", spec.length), ("chord", spec.chord)] {
+    for (field, v) in [("length", spec.length), ("chord", spec.section.chord)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(MeshError::invalid(field, v, "a finite length > 0 (m)"));
         }

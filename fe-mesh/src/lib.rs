@@ -63,6 +63,7 @@ pub mod petsc;
 pub mod presets;
 pub mod quality;
 pub mod region;
+pub mod section_geometry;
 pub mod section_mesh;
 #[cfg(test)]
 #[allow(dead_code)] // profile_area is used by tests/ only (through tests/common)
@@ -79,4 +80,5 @@ pub use orthotropic::EngineeringConstants;
 pub use presets::{MeshPreset, divisions_for_target};
 pub use quality::MeshQuality;
 pub use region::MaterialRegion;
+pub use section_geometry::SectionGeometry;
 pub use section_mesh::{SectionMesh, SectionSpec, ShellSide, mesh_section};

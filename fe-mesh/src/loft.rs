@@ -46,6 +46,7 @@ use crate::blade::{BladeMesh, BladeMeshSpec, span_stations};
 use crate::error::{MeshError, Result};
 use crate::mesh::Mesh;
 use crate::quality::{aspect_ratio, element_coordinates};
+use crate::section_geometry::SectionGeometry;
 use crate::section_mesh::{
     ColumnCounts, MATERIAL_NAMES, SectionMesh, SectionSpec, mesh_section, mesh_section_with,
 };
@@ -55,21 +56,9 @@ use crate::section_mesh::{
 pub struct LoftStation {
     /// Span position as a fraction of the length l: 0 at the root, 1 at the tip.
     pub span_fraction: f64,
-    /// Upper outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub upper: Vec<[f64; 2]>,
-    /// Lower outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub lower: Vec<[f64; 2]>,
-    /// Chord c, m.
-    pub chord: f64,
-    /// Chord fraction of the reference axis from the leading edge.
-    pub reference_chord_fraction: f64,
-    /// Shell thickness h, m.
-    pub shell_thickness: f64,
-    /// Chord fraction of the Rohacell/honeycomb split.
-    pub core_split_chord_fraction: f64,
-    /// Core thickness at the trailing-edge cut, m (`None`: h/2).
-    #[serde(default)]
-    pub trailing_edge_cut_thickness: Option<f64>,
+    /// The section geometry at the station.
+    #[serde(flatten)]
+    pub section: SectionGeometry,
     /// Absolute twist, degrees, nose-up positive about +X.
     pub twist_deg: f64,
 }
@@ -77,30 +66,12 @@ pub struct LoftStation {
 impl LoftStation {
     /// The station's section with the blade's section divisions.
     pub fn section_spec(&self, spec: &BladeMeshSpec) -> SectionSpec {
-        let d = spec.divisions;
-        SectionSpec {
-            upper: self.upper.clone(),
-            lower: self.lower.clone(),
-            chord: self.chord,
-            reference_chord_fraction: self.reference_chord_fraction,
-            shell_thickness: self.shell_thickness,
-            core_split_chord_fraction: self.core_split_chord_fraction,
-            trailing_edge_cut_thickness: self.trailing_edge_cut_thickness,
-            shell_layers: d.shell_layers,
-            contour: d.contour,
-            core_thickness: d.core_thickness,
-        }
+        self.section.with_divisions(&spec.divisions)
     }
 
     /// Whether `other` has the same section (everything but the span position and the twist).
     pub fn same_section(&self, other: &LoftStation) -> bool {
-        self.upper == other.upper
-            && self.lower == other.lower
-            && self.chord == other.chord
-            && self.reference_chord_fraction == other.reference_chord_fraction
-            && self.shell_thickness == other.shell_thickness
-            && self.core_split_chord_fraction == other.core_split_chord_fraction
-            && self.trailing_edge_cut_thickness == other.trailing_edge_cut_thickness
+        self.section == other.section
     }
 }
 
@@ -112,13 +83,7 @@ pub fn stations_of(spec: &BladeMeshSpec) -> Vec<LoftStation> {
     }
     let at = |span_fraction: f64, twist_deg: f64| LoftStation {
         span_fraction,
-        upper: spec.upper.clone(),
-        lower: spec.lower.clone(),
-        chord: spec.chord,
-        reference_chord_fraction: spec.reference_chord_fraction,
-        shell_thickness: spec.shell_thickness,
-        core_split_chord_fraction: spec.core_split_chord_fraction,
-        trailing_edge_cut_thickness: spec.trailing_edge_cut_thickness,
+        section: spec.section.clone(),
         twist_deg,
     };
     vec![at(0.0, 0.0), at(1.0, spec.twist_deg)]

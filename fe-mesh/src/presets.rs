@@ -76,8 +76,8 @@ pub fn divisions_for_target(spec: &BladeMeshSpec, n_elements: usize) -> Result<M
         return Err(MeshError::invalid("n_elements", n_elements, "at least 100"));
     }
     let nt = spec.divisions.shell_layers.max(1);
-    let c = spec.chord;
-    let h = spec.shell_thickness;
+    let c = spec.section.chord;
+    let h = spec.section.shell_thickness;
     if !(c.is_finite()
         && c > 0.0
         && h.is_finite()
@@ -92,14 +92,15 @@ pub fn divisions_for_target(spec: &BladeMeshSpec, n_elements: usize) -> Result<M
         ));
     }
     let mut perimeter = 0.0;
-    for poly in [&spec.upper, &spec.lower] {
+    for poly in [&spec.section.upper, &spec.section.lower] {
         for w in poly.windows(2) {
             perimeter += c * ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();
         }
     }
     // thickest profile (vertical distance), by linear interpolation of the lower polyline
     let lower_z = |x: f64| -> Option<f64> {
-        spec.lower
+        spec.section
+            .lower
             .windows(2)
             .find(|w| (w[0][0] - x) * (w[1][0] - x) <= 0.0 && w[0][0] != w[1][0])
             .map(|w| {
@@ -108,6 +109,7 @@ pub fn divisions_for_target(spec: &BladeMeshSpec, n_elements: usize) -> Result<M
             })
     };
     let thick = spec
+        .section
         .upper
         .iter()
         .filter_map(|p| lower_z(p[0]).map(|zl| (p[1] - zl) * c))
@@ -201,7 +203,7 @@ mod tests {
                 if p != MeshPreset::Coarse {
                     // shell aspect along the span: span length over the 2 mm shell ≤ 18 (+ rounding)
                     assert!(
-                        s.length / d.span as f64 <= 18.5 * s.shell_thickness,
+                        s.length / d.span as f64 <= 18.5 * s.section.shell_thickness,
                         "{p:?}: {d:?}"
                     );
                 }

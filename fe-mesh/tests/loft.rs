@@ -5,7 +5,9 @@ mod common;
 
 use common::naca;
 use fe_mesh::topology::face_census;
-use fe_mesh::{BladeMeshSpec, LoftStation, MeshDivisions, MeshError, mesh_blade, mesh_section};
+use fe_mesh::{
+    BladeMeshSpec, LoftStation, MeshDivisions, MeshError, SectionGeometry, mesh_blade, mesh_section,
+};
 
 fn divs(contour: usize, core: usize, span: usize) -> MeshDivisions {
     MeshDivisions {
@@ -29,13 +31,15 @@ fn station(s: f64, t: f64, chord: f64, h: f64, twist: f64) -> LoftStation {
     let (upper, lower) = foil(t, false);
     LoftStation {
         span_fraction: s,
-        upper,
-        lower,
-        chord,
-        reference_chord_fraction: 0.25,
-        shell_thickness: h,
-        core_split_chord_fraction: 0.25,
-        trailing_edge_cut_thickness: None,
+        section: SectionGeometry {
+            upper,
+            lower,
+            chord,
+            reference_chord_fraction: 0.25,
+            shell_thickness: h,
+            core_split_chord_fraction: 0.25,
+            trailing_edge_cut_thickness: None,
+        },
         twist_deg: twist,
     }
 }
@@ -72,13 +76,7 @@ fn uniform_blade_is_the_swept_mesh() {
     let mut two = plain.clone();
     let st = |s: f64, tw: f64| LoftStation {
         span_fraction: s,
-        upper: u.clone(),
-        lower: l.clone(),
-        chord: plain.chord,
-        reference_chord_fraction: plain.reference_chord_fraction,
-        shell_thickness: plain.shell_thickness,
-        core_split_chord_fraction: plain.core_split_chord_fraction,
-        trailing_edge_cut_thickness: None,
+        section: plain.section.clone(),
         twist_deg: tw,
     };
     two.stations = vec![st(0.0, 0.0), st(1.0, -8.0)];
@@ -235,7 +233,7 @@ fn bad_stations_are_named() {
     s.stations[0].twist_deg = f64::NAN;
     assert!(msg(&s).contains("stations[0].twist_deg"), "{}", msg(&s));
     let mut s = tapered(divs(48, 4, 12));
-    s.stations[2].chord = 0.03; // 1.5 mm shell on a 30 mm chord: over 5 %
+    s.stations[2].section.chord = 0.03; // 1.5 mm shell on a 30 mm chord: over 5 %
     let e = mesh_blade(&s).unwrap_err();
     assert!(matches!(e, MeshError::AtStation { station: 2, .. }), "{e}");
     assert!(e.to_string().contains("shell_thickness"), "{e}");
