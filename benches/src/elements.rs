@@ -1,4 +1,4 @@
-//! The element comparison on the Bo 105 blade (issue 12, "Report"): C3D8R with the physical
+//! The element comparison on the Bo 105 blade: C3D8R with the physical
 //! stabilization, C3D8R with the stiffness hourglass control k = s·G·Σb²/V (the
 //! Abaqus/CalculiX form), C3D8I and C3D8, each on a list of meshes, solved at rest and
 //! rotating on one model per (element, mesh) by [`fe_blade::BladeFeModel::solve`]; the

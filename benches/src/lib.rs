@@ -9,7 +9,7 @@
 //! The `peer` binary runs rotorfe and CalculiX on the same exported Bo 105 blade mesh, each
 //! in its own child process, and reports sizes, wall times, peak memory, rotorfe's phases and
 //! kernel rates against the machine's GEMM and streaming rates, and the frequencies mode by
-//! mode (issue 6):
+//! mode:
 //!
 //! ```text
 //! cargo run --release -p benches --bin peer -- --mesh coarse --element c3d8i --nmodes 20 --out PEER.md

@@ -1,4 +1,4 @@
-//! The mixed-precision shift-invert operator, measured (issue 11's lever "factor K − σM in f32
+//! The mixed-precision shift-invert operator, measured (the lever "factor K − σM in f32
 //! and recover f64 accuracy by iterative refinement"): on the Bo 105 blade's own pencils, how
 //! many refinement steps an f32 LDLᵀ needs to solve A X = B to the accuracy the f64 factor
 //! gives, and what that costs against one f64 block solve.

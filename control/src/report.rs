@@ -3,7 +3,7 @@
 //! `torsion` the uncontrolled / controlled peak and RMS and the % reduction, plus the control
 //! effort; for a case run by [`crate::case::run_case`] also the plant (A, B, C, D, G with
 //! labels), the weights, the run settings, the estimator (LQG), the compensator and the
-//! robustness measures (issue 14).
+//! robustness measures.
 
 use crate::error::{Result, invalid};
 use crate::metrics::{Comparison, ControlEffort, OutputComparison};

@@ -1,4 +1,4 @@
-//! Issue 14: Bode data against the time simulation, the Q sweep's root-found crossings against
+//! Bode data against the time simulation, the Q sweep's root-found crossings against
 //! a brute-force fine grid, and the forward-flight harmonic content against its closed form.
 
 use control::aero::{

@@ -1,4 +1,4 @@
-//! Issue 14, the plant out: the state space, weights, settings and estimator in the case
+//! The plant out: the state space, weights, settings and estimator in the case
 //! result, the `.npz` export, K rebuilt from the exported plant, q = 0, output weighting at
 //! stations, the eq. 76 sign with several load channels, and degenerate models.
 

@@ -1,4 +1,4 @@
-//! Issue 14, robustness: the return difference at the plant input, the guaranteed multiloop
+//! Robustness: the return difference at the plant input, the guaranteed multiloop
 //! margins and the sensitivity peaks, against hand derivations and Kalman's inequality.
 
 use control::lqg::{LqgSettings, design_lqg_with};

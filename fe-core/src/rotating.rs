@@ -1,4 +1,4 @@
-//! Rotating-structure matrices and the centrifugal prestress (issue 4), as in the
+//! Rotating-structure matrices and the centrifugal prestress, as in the
 //! perturbation frequency steps of Abaqus and CalculiX.
 //!
 //! For a spin axis through p with unit direction n and speed Ω, with the projector

@@ -542,7 +542,7 @@ mod tests {
                 "reference_chord_fraction",
             ),
             (Box::new(|s| s.mesh.element_edge = 0.0), "mesh.element_edge"),
-            // Physical ranges (issue 13): a huge chord names the chord, not the mesh size.
+            // Physical ranges: a huge chord names the chord, not the mesh size.
             (Box::new(|s| s.chord = 1e300), "chord = 1e300"),
             (
                 Box::new(|s| s.shell.material.density = 1e300),

@@ -22,7 +22,7 @@
 //! * Abaqus/Standard: the hourglass stiffness of the total-stiffness method is given by the
 //!   factors `r_F G` (`*HOURGLASS STIFFNESS`, Abaqus Analysis User's Guide "Section
 //!   controls"), i.e. it scales the initial shear modulus G; the default factor 0.005 is the
-//!   value quoted by CalculiX and by rotorfe issue 3. The length measure Abaqus pairs with it
+//!   value quoted by CalculiX. The length measure Abaqus pairs with it
 //!   is not published in the pages read; we use FB's/CalculiX's Σ b²/V.
 //!
 //! [`HourglassControl::default`] is therefore s = 0.005 on G ("Abaqus");
