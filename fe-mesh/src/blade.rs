@@ -360,7 +360,7 @@ mod tests {
         s.divisions.span = 4;
         s.length = f64::NAN;
         assert!(mesh_blade(&s).unwrap_err().to_string().contains("length"));
-        s.length = 4.61;
+        s.length = bo105::BLADE_LENGTH_M;
         s.twist_deg = 400.0;
         assert!(
             mesh_blade(&s)

@@ -20,7 +20,8 @@ fn main() -> Result<(), galerkin::GalerkinError> {
         // The rough estimate has no tension-centre or normal mass-centre data.
         ..BeamStation::default()
     };
-    let untwisted = Beam::uniform_station(4.61, 0.30, station)?;
+    // l and e₁ of the paper's Table 3.
+    let untwisted = Beam::uniform_station(bo105::BLADE_LENGTH_M, bo105::ROOT_OFFSET_M, station)?;
     let twisted = untwisted.clone().with_twist(galerkin::Twist {
         pretwist_rad: (-8.0f64).to_radians(),
         pitch_rad: 0.0,
