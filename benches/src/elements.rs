@@ -1,4 +1,4 @@
-//! The element comparison on the Bo 105 blade (issue 12, "Report"): C3D8R with the physical
+//! The element comparison on the Bo 105 blade: C3D8R with the physical
 //! stabilization, C3D8R with the stiffness hourglass control k = s·G·Σb²/V (the
 //! Abaqus/CalculiX form), C3D8I and C3D8, each on a list of meshes, solved at rest and
 //! rotating on one model per (element, mesh) by [`fe_blade::BladeFeModel::solve`]; the
@@ -284,7 +284,8 @@ pub fn ccx_deck(
     let description = cfg.blade_description(study::pipeline::beam_section(&cfg, &analysis));
     let spec = description.mesh_spec(mesh.choice)?;
     let blade = fe_mesh::mesh_blade(&spec)?;
-    let mats = fe_blade::materials::material_constants(&cfg.section, &blade.mesh.material_names)?;
+    let mats =
+        fe_blade::materials::material_constants(&cfg.section, &fe_mesh::MaterialRegion::ALL)?;
     let deck = crate::calculix::blade_deck(&blade.mesh, &mats, element, n_modes, false)?;
     Ok((deck, blade.mesh.n_elements()))
 }

@@ -5,7 +5,9 @@ mod common;
 
 use common::naca;
 use fe_mesh::topology::face_census;
-use fe_mesh::{BladeMeshSpec, LoftStation, MeshDivisions, MeshError, mesh_blade, mesh_section};
+use fe_mesh::{
+    BladeMeshSpec, LoftStation, MeshDivisions, MeshError, SectionGeometry, mesh_blade, mesh_section,
+};
 
 fn divs(contour: usize, core: usize, span: usize) -> MeshDivisions {
     MeshDivisions {
@@ -29,13 +31,15 @@ fn station(s: f64, t: f64, chord: f64, h: f64, twist: f64) -> LoftStation {
     let (upper, lower) = foil(t, false);
     LoftStation {
         span_fraction: s,
-        upper,
-        lower,
-        chord,
-        reference_chord_fraction: 0.25,
-        shell_thickness: h,
-        core_split_chord_fraction: 0.25,
-        trailing_edge_cut_thickness: None,
+        section: SectionGeometry {
+            upper,
+            lower,
+            chord,
+            reference_chord_fraction: 0.25,
+            shell_thickness: h,
+            core_split_chord_fraction: 0.25,
+            trailing_edge_cut_thickness: None,
+        },
         twist_deg: twist,
     }
 }
@@ -72,24 +76,18 @@ fn uniform_blade_is_the_swept_mesh() {
     let mut two = plain.clone();
     let st = |s: f64, tw: f64| LoftStation {
         span_fraction: s,
-        upper: u.clone(),
-        lower: l.clone(),
-        chord: 0.27,
-        reference_chord_fraction: 0.25,
-        shell_thickness: 0.002,
-        core_split_chord_fraction: 0.25,
-        trailing_edge_cut_thickness: None,
+        section: plain.section.clone(),
         twist_deg: tw,
     };
     two.stations = vec![st(0.0, 0.0), st(1.0, -8.0)];
     let b = mesh_blade(&two).unwrap();
     assert_eq!(a.mesh, b.mesh);
     let section = mesh_section(&plain.section_spec()).unwrap();
-    let xs = fe_mesh::blade::span_stations(0.30, 4.61, 10, 0.5);
+    let xs = fe_mesh::blade::span_stations(plain.root_offset, plain.length, 10, 0.5);
     let n2 = section.nodes.len();
     assert_eq!(a.mesh.n_nodes(), n2 * 11);
     for (p, &x) in xs.iter().enumerate() {
-        let theta = (-8f64).to_radians() * (x - 0.30) / 4.61;
+        let theta = (-8f64).to_radians() * (x - plain.root_offset) / plain.length;
         for (i, q) in section.nodes.iter().enumerate() {
             let r = turn(*q, theta);
             let n = a.mesh.nodes[p * n2 + i];
@@ -150,7 +148,10 @@ fn tapered_blade_interpolates_between_stations() {
         .collect();
     for (k, st) in spec.stations.iter().enumerate() {
         let p = b.station_planes[k];
-        assert_eq!(b.span_stations[p], 0.30 + 4.61 * st.span_fraction);
+        assert_eq!(
+            b.span_stations[p],
+            spec.root_offset + spec.length * st.span_fraction
+        );
         assert_eq!(sections[k].quads, b.section.quads);
         for i in 0..n2 {
             let r = turn(sections[k].nodes[i], st.twist_deg.to_radians());
@@ -159,7 +160,7 @@ fn tapered_blade_interpolates_between_stations() {
         }
     }
     for p in 0..=12 {
-        let s = (b.span_stations[p] - 0.30) / 4.61;
+        let s = (b.span_stations[p] - spec.root_offset) / spec.length;
         let k = usize::from(p >= b.station_planes[1]);
         let (s0, s1) = (
             spec.stations[k].span_fraction,
@@ -232,7 +233,7 @@ fn bad_stations_are_named() {
     s.stations[0].twist_deg = f64::NAN;
     assert!(msg(&s).contains("stations[0].twist_deg"), "{}", msg(&s));
     let mut s = tapered(divs(48, 4, 12));
-    s.stations[2].chord = 0.03; // 1.5 mm shell on a 30 mm chord: over 5 %
+    s.stations[2].section.chord = 0.03; // 1.5 mm shell on a 30 mm chord: over 5 %
     let e = mesh_blade(&s).unwrap_err();
     assert!(matches!(e, MeshError::AtStation { station: 2, .. }), "{e}");
     assert!(e.to_string().contains("shell_thickness"), "{e}");
