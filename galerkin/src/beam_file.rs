@@ -35,53 +35,6 @@ use crate::beam::{Beam, BeamStation, Twist};
 use crate::error::{GalerkinError, Result};
 use serde::Deserialize;
 
-/// Uniform section properties in a beam file (the fields of [`BeamStation`] without `r_m`).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct UniformProperties {
-    /// Mass per unit length, kg/m.
-    pub mass_per_length: f64,
-    /// Flap stiffness D_by, N m².
-    pub ei_flap: f64,
-    /// Lag stiffness D_bz, N m².
-    pub ei_lag: f64,
-    /// Product stiffness D_bzy, N m² (default 0; [`BeamStation::ei_product`]).
-    #[serde(default)]
-    pub ei_product: f64,
-    /// Torsional stiffness GJ, N m².
-    pub gj: f64,
-    /// Axial stiffness EA, N.
-    pub ea: f64,
-    /// Mass-centre offset from the elastic axis, m (positive toward the leading edge).
-    pub e: f64,
-    /// Radius of gyration κ_m1, m.
-    pub k_m1: f64,
-    /// Radius of gyration κ_m2, m.
-    pub k_m2: f64,
-    /// Normal mass-centre offset from the elastic axis z_m, m (default 0).
-    #[serde(default)]
-    pub mass_offset_z: f64,
-    /// Chordwise tension-centre offset from the elastic axis e_A, m (default 0).
-    #[serde(default)]
-    pub tension_offset_y: f64,
-    /// Normal tension-centre offset from the elastic axis z_A, m (default 0).
-    #[serde(default)]
-    pub tension_offset_z: f64,
-    /// Modulus-weighted polar radius of gyration squared about the elastic axis k_A², m²
-    /// (default 0).
-    #[serde(default)]
-    pub tension_radius_sq: f64,
-    /// Extension-twist coupling K_et, N m (default 0; [`BeamStation::k_extension_torsion`]).
-    #[serde(default)]
-    pub k_extension_torsion: f64,
-    /// Flap-twist coupling K_ft, N m² (default 0; [`BeamStation::k_flap_torsion`]).
-    #[serde(default)]
-    pub k_flap_torsion: f64,
-    /// Lag-twist coupling K_lt, N m² (default 0; [`BeamStation::k_lag_torsion`]).
-    #[serde(default)]
-    pub k_lag_torsion: f64,
-}
-
 /// The schema of a beam file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -96,9 +49,9 @@ pub struct BeamFile {
     /// Collective pitch at the root, degrees (default 0).
     #[serde(default)]
     pub pitch_deg: f64,
-    /// Uniform properties (exclusive with `station`).
+    /// Uniform properties: a station's fields without `r_m` (exclusive with `station`).
     #[serde(default)]
-    pub uniform: Option<UniformProperties>,
+    pub uniform: Option<BeamStation>,
     /// Spanwise table (exclusive with `uniform`).
     #[serde(default)]
     pub station: Option<Vec<BeamStation>>,
@@ -118,30 +71,25 @@ impl BeamFile {
                     "neither `[uniform]` nor `[[station]]` is given (expected exactly one)".into(),
                 ));
             }
-            (Some(u), None) => Beam::uniform_station(
-                self.length_m,
-                self.root_offset_m,
-                BeamStation {
-                    r_m: 0.0,
-                    mass_per_length: u.mass_per_length,
-                    ei_flap: u.ei_flap,
-                    ei_lag: u.ei_lag,
-                    ei_product: u.ei_product,
-                    gj: u.gj,
-                    ea: u.ea,
-                    e: u.e,
-                    k_m1: u.k_m1,
-                    k_m2: u.k_m2,
-                    mass_offset_z: u.mass_offset_z,
-                    tension_offset_y: u.tension_offset_y,
-                    tension_offset_z: u.tension_offset_z,
-                    tension_radius_sq: u.tension_radius_sq,
-                    k_extension_torsion: u.k_extension_torsion,
-                    k_flap_torsion: u.k_flap_torsion,
-                    k_lag_torsion: u.k_lag_torsion,
-                },
-            )?,
-            (None, Some(rows)) => Beam::new(self.length_m, self.root_offset_m, rows)?,
+            (Some(u), None) => {
+                if !u.r_m.is_nan() {
+                    return Err(crate::error::invalid(
+                        "uniform.r_m",
+                        u.r_m,
+                        "no r_m in [uniform] (a uniform section has no span position)",
+                    ));
+                }
+                Beam::uniform_station(self.length_m, self.root_offset_m, u)?
+            }
+            (None, Some(rows)) => {
+                if let Some(k) = rows.iter().position(|r| r.r_m.is_nan()) {
+                    return Err(GalerkinError::PropertySource(format!(
+                        "`station[{k}].r_m` is missing (expected the distance from the blade \
+                         root, m)"
+                    )));
+                }
+                Beam::new(self.length_m, self.root_offset_m, rows)?
+            }
         };
         if !(self.twist_deg.is_finite() && self.twist_deg.abs() <= crate::beam::MAX_PRETWIST_DEG) {
             return Err(crate::error::invalid(
@@ -252,6 +200,21 @@ k_m2 = 0.04
 
     fn message(text: &str) -> String {
         Beam::from_toml_str(text).unwrap_err().to_string()
+    }
+
+    // `[uniform]` and `[[station]]` are one type (`BeamStation`): a uniform table refuses a
+    // span position, a station row needs one; both are named.
+    #[test]
+    fn uniform_has_no_position_and_a_station_needs_one() {
+        let m = message(&UNIFORM.replace("[uniform]\n", "[uniform]\nr_m = 1.0\n"));
+        assert!(
+            m.contains("uniform.r_m") && m.contains("no span position"),
+            "{m}"
+        );
+        let m = message(&TABLE.replacen("r_m = 2.0\n", "", 1));
+        assert!(m.contains("station[1].r_m") && m.contains("missing"), "{m}");
+        let m = message(&UNIFORM.replace("[uniform]\n", "[uniform]\nspan = 1.0\n"));
+        assert!(m.contains("unknown field `span`"), "{m}");
     }
 
     // Every error names the field and the value (message contents are the reference).

@@ -5,6 +5,11 @@ use crate::error::{Result, invalid};
 use section::SectionProperties;
 use serde::{Deserialize, Serialize};
 
+/// The value of an `r_m` a file does not give (NaN, refused where a position is needed).
+fn absent_r() -> f64 {
+    f64::NAN
+}
+
 /// Section properties at one span station (the coefficients of eq. 21-23), SI units.
 ///
 /// `Default` is all zeros: not a station by itself (a beam refuses zero mass and stiffness),
@@ -13,7 +18,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BeamStation {
-    /// Distance from the blade root r, m.
+    /// Distance from the blade root r, m. In a beam file's `[[station]]` rows it is required;
+    /// its `[uniform]` table is the same type without it (read as absent, NaN, which
+    /// [`crate::beam_file::BeamFile`] checks both ways).
+    #[serde(default = "absent_r")]
     pub r_m: f64,
     /// Mass per unit length m, kg/m.
     pub mass_per_length: f64,
