@@ -46,29 +46,17 @@ fn rotorfe(args: &[&str]) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// The frequencies (Hz) of the "E I G E N V A L U E   O U T P U T" table of a ccx `.dat` file
-/// (rows: mode, eigenvalue, rad/time, cycles/time, imaginary part).
+/// The frequencies (Hz) of the first "E I G E N V A L U E   O U T P U T" table of a ccx `.dat`
+/// file, ω/2π of the rows `validation::cases::calculix::parse_dat_eigenvalues` reads; none
+/// when the file has no such table.
 fn dat_frequencies(text: &str) -> Vec<f64> {
-    let mut out = Vec::new();
-    let mut inside = false;
-    for line in text.lines() {
-        if line.contains("E I G E N V A L U E   O U T P U T") {
-            inside = true;
-            continue;
-        }
-        if inside && line.contains("P A R T I C I P A T I O N") {
-            break;
-        }
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if inside
-            && f.len() == 5
-            && f[0].parse::<usize>().is_ok()
-            && let Ok(hz) = f[3].parse::<f64>()
-        {
-            out.push(hz);
-        }
-    }
-    out
+    validation::cases::calculix::parse_dat_eigenvalues(text)
+        .map(|rows| {
+            rows.iter()
+                .map(|&(_, _, w)| w / std::f64::consts::TAU)
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// The deck of `config` exported on `mesh` with `element` (first `n` modes) and solved by ccx in
