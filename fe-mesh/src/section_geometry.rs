@@ -35,13 +35,7 @@ impl SectionGeometry {
     /// layers, contour edges, core divisions; the span divisions are the blade's alone).
     pub fn with_divisions(&self, d: &MeshDivisions) -> SectionSpec {
         SectionSpec {
-            upper: self.upper.clone(),
-            lower: self.lower.clone(),
-            chord: self.chord,
-            reference_chord_fraction: self.reference_chord_fraction,
-            shell_thickness: self.shell_thickness,
-            core_split_chord_fraction: self.core_split_chord_fraction,
-            trailing_edge_cut_thickness: self.trailing_edge_cut_thickness,
+            geometry: self.clone(),
             shell_layers: d.shell_layers,
             contour: d.contour,
             core_thickness: d.core_thickness,

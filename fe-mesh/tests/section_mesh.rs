@@ -7,7 +7,7 @@ mod common;
 
 use common::{naca, naca_thickness, profile_area, spec};
 use fe_mesh::section_mesh::{HONEYCOMB, ROHACELL, SHELL};
-use fe_mesh::{SectionSpec, mesh_section};
+use fe_mesh::{SectionGeometry, SectionSpec, mesh_section};
 
 /// Closed-form NACA 00tt area: 2∫yₜ dx = 10 t (0.2969·2/3 − 0.1260/2 − 0.3516/3 + 0.2843/4
 /// − 0.1015/5) c² = 0.685083 t c² (Abbott & von Doenhoff thickness polynomial integrated).
@@ -66,7 +66,7 @@ fn naca0012_inner_area(c: f64, h: f64, x_split: f64) -> (f64, f64) {
 fn naca0012_area_converges() {
     let exact = naca0012_area(0.27);
     let s = spec(false, 40, 4);
-    let poly = profile_area(&s.upper, &s.lower) * 0.27 * 0.27;
+    let poly = profile_area(&s.geometry.upper, &s.geometry.lower) * 0.27 * 0.27;
     assert!(
         (poly - exact).abs() / exact < 1e-4,
         "polygon {poly} vs {exact}"
@@ -124,7 +124,7 @@ fn naca0012_shell_and_core_areas() {
         "{shell} vs {shell_exact}"
     );
     let mut perimeter = 0.0;
-    for poly in [&s.upper, &s.lower] {
+    for poly in [&s.geometry.upper, &s.geometry.lower] {
         for w in poly.windows(2) {
             perimeter += c * ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();
         }
@@ -183,11 +183,8 @@ fn quads_convex_and_split_is_a_mesh_line() {
 #[test]
 fn closed_trailing_edge() {
     let (upper, lower) = naca(160, false, true);
-    let s = SectionSpec {
-        upper,
-        lower,
-        ..spec(false, 80, 6)
-    };
+    let mut s = spec(false, 80, 6);
+    (s.geometry.upper, s.geometry.lower) = (upper, lower);
     let m = mesh_section(&s).unwrap();
     assert!(m.layout.trailing_edge_truncated);
     let a: f64 = m.quad_areas().iter().sum();
@@ -222,13 +219,15 @@ fn parameter_sweep_never_panics() {
                 for (nc, nz) in [(24, 3), (150, 9), (300, 16)] {
                     for tau in [None, Some(2.0 * h)] {
                         let s = SectionSpec {
-                            upper: upper.clone(),
-                            lower: lower.clone(),
-                            chord,
-                            reference_chord_fraction: 0.25,
-                            shell_thickness: h,
-                            core_split_chord_fraction: 0.25,
-                            trailing_edge_cut_thickness: tau,
+                            geometry: SectionGeometry {
+                                upper: upper.clone(),
+                                lower: lower.clone(),
+                                chord,
+                                reference_chord_fraction: 0.25,
+                                shell_thickness: h,
+                                core_split_chord_fraction: 0.25,
+                                trailing_edge_cut_thickness: tau,
+                            },
                             shell_layers: nt,
                             contour: nc,
                             core_thickness: nz,

@@ -80,11 +80,9 @@ fn digest(m: &SectionMesh) -> u64 {
 fn cases() -> Vec<(&'static str, SectionSpec, (usize, usize, u64))> {
     let closed = {
         let (upper, lower) = naca(160, false, true);
-        SectionSpec {
-            upper,
-            lower,
-            ..spec(false, 80, 6)
-        }
+        let mut s = spec(false, 80, 6);
+        (s.geometry.upper, s.geometry.lower) = (upper, lower);
+        s
     };
     vec![
         (
@@ -99,21 +97,23 @@ fn cases() -> Vec<(&'static str, SectionSpec, (usize, usize, u64))> {
         ),
         (
             "NACA 23012 medium, 2 shell layers, cut 4 mm, split 40%",
-            SectionSpec {
-                shell_layers: 2,
-                trailing_edge_cut_thickness: Some(0.004),
-                core_split_chord_fraction: 0.40,
-                ..spec(true, 90, 7)
+            {
+                let mut s = spec(true, 90, 7);
+                s.shell_layers = 2;
+                s.geometry.trailing_edge_cut_thickness = Some(0.004);
+                s.geometry.core_split_chord_fraction = 0.40;
+                s
             },
             (540, 488, 0x04c7_5c5a_24dd_7ce5),
         ),
         (
             "NACA 23012 fine, cut 1 mm, split 15%, reference axis 30%",
-            SectionSpec {
-                trailing_edge_cut_thickness: Some(0.001),
-                core_split_chord_fraction: 0.15,
-                reference_chord_fraction: 0.30,
-                ..spec(true, 200, 12)
+            {
+                let mut s = spec(true, 200, 12);
+                s.geometry.trailing_edge_cut_thickness = Some(0.001);
+                s.geometry.core_split_chord_fraction = 0.15;
+                s.geometry.reference_chord_fraction = 0.30;
+                s
             },
             (1476, 1368, 0x84b6_e101_2027_b451),
         ),

@@ -15,16 +15,13 @@ use fe_mesh::section_mesh::{
 };
 
 fn cases() -> Vec<SectionSpec> {
-    vec![
-        spec(false, 60, 6),
-        spec(true, 40, 4),
-        SectionSpec {
-            shell_layers: 2,
-            trailing_edge_cut_thickness: Some(0.004),
-            core_split_chord_fraction: 0.4,
-            ..spec(true, 160, 10)
-        },
-    ]
+    vec![spec(false, 60, 6), spec(true, 40, 4), {
+        let mut s = spec(true, 160, 10);
+        s.shell_layers = 2;
+        s.geometry.trailing_edge_cut_thickness = Some(0.004);
+        s.geometry.core_split_chord_fraction = 0.4;
+        s
+    }]
 }
 
 fn quads_area(nodes: &[[f64; 2]], quads: &[[usize; 4]]) -> f64 {
@@ -48,10 +45,8 @@ fn assert_convex(nodes: &[[f64; 2]], quads: &[[usize; 4]], what: &str) {
 fn validate_resolves_cut_thickness() {
     let s = spec(false, 60, 6);
     assert_eq!(sspec::validate_spec(&s).unwrap().cut_thickness(), 0.001);
-    let s = SectionSpec {
-        trailing_edge_cut_thickness: Some(0.003),
-        ..s
-    };
+    let mut s = s;
+    s.geometry.trailing_edge_cut_thickness = Some(0.003);
     assert_eq!(sspec::validate_spec(&s).unwrap().cut_thickness(), 0.003);
 }
 
@@ -67,7 +62,10 @@ fn offset_profile_lies_at_shell_thickness() {
         let cs = sspec::validate_spec(&s).unwrap();
         let prof = profile::offset_profile(&cs).unwrap();
         let c = &prof.contour;
-        let (u0, p0) = (s.upper[5], c.point(c.knot(s.lower.len() - 1 + 5)));
+        let (u0, p0) = (
+            s.geometry.upper[5],
+            c.point(c.knot(s.geometry.lower.len() - 1 + 5)),
+        );
         assert!(
             (p0[0] - (0.25 - u0[0]) * 0.27).abs() < 1e-15 && (p0[1] - u0[1] * 0.27).abs() < 1e-15
         );
@@ -100,7 +98,12 @@ fn offset_profile_lies_at_shell_thickness() {
             checked += 1;
         }
         assert!(checked > 150, "{checked}");
-        if s.upper.iter().zip(&s.lower).all(|(u, l)| u[1] == -l[1]) {
+        if s.geometry
+            .upper
+            .iter()
+            .zip(&s.geometry.lower)
+            .all(|(u, l)| u[1] == -l[1])
+        {
             assert!(prof.inner(prof.s_ile)[1].abs() < 1e-4 * prof.h);
         }
     }
@@ -123,7 +126,8 @@ fn core_stations_satisfy_their_definitions() {
         assert!((depth - 0.5 * prof.core_height(st.nose_column).unwrap()).abs() < 1e-9);
         assert_eq!(
             st.split,
-            (s.reference_chord_fraction - s.core_split_chord_fraction) * s.chord
+            (s.geometry.reference_chord_fraction - s.geometry.core_split_chord_fraction)
+                * s.geometry.chord
         );
         assert!(st.cut < st.split && st.split < st.nose_column);
         assert!(st.thickest_height > 4.0 * tau);

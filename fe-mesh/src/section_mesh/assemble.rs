@@ -87,7 +87,10 @@ pub fn section_layout(
     cols: &CoreColumns,
     built: &SectionBuilder,
 ) -> SectionLayout {
-    let (c, rf) = (spec.spec().chord, spec.spec().reference_chord_fraction);
+    let (c, rf) = (
+        spec.spec().geometry.chord,
+        spec.spec().geometry.reference_chord_fraction,
+    );
     SectionLayout {
         nose_column_chord_fraction: rf - st.nose_column / c,
         cut_chord_fraction: rf - st.cut / c,

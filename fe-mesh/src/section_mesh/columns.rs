@@ -79,7 +79,7 @@ pub fn core_columns_with(
     counts: Option<ColumnCounts>,
 ) -> Result<CoreColumns> {
     let spec = spec.spec();
-    let (c, rf) = (spec.chord, spec.reference_chord_fraction);
+    let (c, rf) = (spec.geometry.chord, spec.geometry.reference_chord_fraction);
     let (y_n, y_w, y_s) = (st.nose_column, st.cut, st.split);
     let (s_te_l, s_te_u) = (prof.s_te_l, prof.s_te_u);
     let n_side = div.side;

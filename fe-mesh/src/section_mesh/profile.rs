@@ -60,11 +60,11 @@ impl Profile {
 /// (naming `upper / lower`) when that traversal is not counter-clockwise.
 pub fn outer_contour(spec: &CheckedSpec<'_>) -> Result<(Contour, f64)> {
     let spec = spec.spec();
-    let c = spec.chord;
-    let rf = spec.reference_chord_fraction;
+    let c = spec.geometry.chord;
+    let rf = spec.geometry.reference_chord_fraction;
     let to_yz = |p: &[f64; 2]| [(rf - p[0]) * c, p[1] * c];
-    let mut pts: Vec<[f64; 2]> = spec.lower.iter().rev().map(to_yz).collect();
-    pts.extend(spec.upper.iter().skip(1).map(to_yz));
+    let mut pts: Vec<[f64; 2]> = spec.geometry.lower.iter().rev().map(to_yz).collect();
+    pts.extend(spec.geometry.upper.iter().skip(1).map(to_yz));
     // orientation: counter-clockwise in (y, z) means positive shoelace area
     let mut area2 = 0.0;
     for k in 0..pts.len() {
@@ -79,7 +79,7 @@ pub fn outer_contour(spec: &CheckedSpec<'_>) -> Result<(Contour, f64)> {
         ));
     }
     let contour = Contour::through(&pts)?;
-    let s_le = contour.knot(spec.lower.len() - 1);
+    let s_le = contour.knot(spec.geometry.lower.len() - 1);
     Ok((contour, s_le))
 }
 
@@ -89,9 +89,9 @@ pub fn outer_contour(spec: &CheckedSpec<'_>) -> Result<(Contour, f64)> {
 pub fn check_curvature(contour: &Contour, spec: &CheckedSpec<'_>) -> Result<()> {
     let spec = spec.spec();
     let (c, h, rf) = (
-        spec.chord,
-        spec.shell_thickness,
-        spec.reference_chord_fraction,
+        spec.geometry.chord,
+        spec.geometry.shell_thickness,
+        spec.geometry.reference_chord_fraction,
     );
     let s_end = contour.length();
     for k in 0..=N_SAMPLES {
@@ -121,7 +121,7 @@ pub fn trailing_edge_range(
     spec: &CheckedSpec<'_>,
 ) -> Result<(f64, f64, bool)> {
     let spec = spec.spec();
-    let (c, h) = (spec.chord, spec.shell_thickness);
+    let (c, h) = (spec.geometry.chord, spec.geometry.shell_thickness);
     let s_end = contour.length();
     let te_min = 0.1 * h;
     let (mut s_te_l, mut s_te_u) = (0.0, s_end);
@@ -167,7 +167,7 @@ pub fn inner_leading_edge(contour: &Contour, h: f64, s_le: f64, s_te_l: f64, s_t
 /// Steps 1–4 in order: the [`Profile`] (outer contour, inner offset at the shell thickness,
 /// trailing-edge range and inner leading edge) of a checked spec.
 pub fn offset_profile(spec: &CheckedSpec<'_>) -> Result<Profile> {
-    let h = spec.spec().shell_thickness;
+    let h = spec.spec().geometry.shell_thickness;
     let (contour, s_le) = outer_contour(spec)?;
     check_curvature(&contour, spec)?;
     let (s_te_l, s_te_u, truncated) = trailing_edge_range(&contour, s_le, spec)?;

@@ -6,26 +6,15 @@ use serde::{Deserialize, Serialize};
 
 use super::geom::dist;
 use crate::error::{MeshError, Result};
+use crate::section_geometry::SectionGeometry;
 
 /// Geometry and divisions of one blade cross-section, in SI units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SectionSpec {
-    /// Upper outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub upper: Vec<[f64; 2]>,
-    /// Lower outer profile, leading edge → trailing edge, chord-normalized (x/c, z/c).
-    pub lower: Vec<[f64; 2]>,
-    /// Chord c, m.
-    pub chord: f64,
-    /// Chord fraction of the reference axis from the leading edge (the section origin), e.g. 0.25.
-    pub reference_chord_fraction: f64,
-    /// Shell thickness h, m.
-    pub shell_thickness: f64,
-    /// Chord fraction of the Rohacell/honeycomb split, e.g. 0.25.
-    pub core_split_chord_fraction: f64,
-    /// Core thickness τ (m) at which the core is cut and the trailing-edge wedge of solid shell
-    /// begins; `None`: h/2.
-    #[serde(default)]
-    pub trailing_edge_cut_thickness: Option<f64>,
+    /// The section's geometry: profile, chord, reference axis, shell thickness, core split and
+    /// trailing-edge cut (the fields of [`SectionGeometry`], flattened in the serialized form).
+    #[serde(flatten)]
+    pub geometry: SectionGeometry,
     /// Shell layers through the thickness n_t (≥ 1).
     pub shell_layers: usize,
     /// Element edges around the outer contour n_c (excluding the trailing-edge base). The nose
@@ -188,16 +177,16 @@ fn check_finite_positive(field: &'static str, v: f64) -> Result<()> {
 /// point. Produces the [`CheckedSpec`] with τ resolved (`None` → h/2); errors are
 /// [`MeshError::InvalidInput`] naming the field, the value and what was expected.
 pub fn validate_spec(spec: &SectionSpec) -> Result<CheckedSpec<'_>> {
-    check_finite_positive("chord", spec.chord)?;
-    check_finite_positive("shell_thickness", spec.shell_thickness)?;
-    if !spec.reference_chord_fraction.is_finite() {
+    check_finite_positive("chord", spec.geometry.chord)?;
+    check_finite_positive("shell_thickness", spec.geometry.shell_thickness)?;
+    if !spec.geometry.reference_chord_fraction.is_finite() {
         return Err(MeshError::invalid(
             "reference_chord_fraction",
-            spec.reference_chord_fraction,
+            spec.geometry.reference_chord_fraction,
             "a finite number",
         ));
     }
-    let split = spec.core_split_chord_fraction;
+    let split = spec.geometry.core_split_chord_fraction;
     if !(split.is_finite() && split > 0.0 && split < 1.0) {
         return Err(MeshError::invalid(
             "core_split_chord_fraction",
@@ -219,8 +208,8 @@ pub fn validate_spec(spec: &SectionSpec) -> Result<CheckedSpec<'_>> {
             "at least 3 divisions",
         ));
     }
-    let c = spec.chord;
-    let h = spec.shell_thickness;
+    let c = spec.geometry.chord;
+    let h = spec.geometry.shell_thickness;
     if h >= 0.05 * c {
         return Err(MeshError::invalid(
             "shell_thickness",
@@ -228,9 +217,12 @@ pub fn validate_spec(spec: &SectionSpec) -> Result<CheckedSpec<'_>> {
             format!("less than 5% of the chord ({} m)", 0.05 * c),
         ));
     }
-    let tau = spec.trailing_edge_cut_thickness.unwrap_or(0.5 * h);
+    let tau = spec.geometry.trailing_edge_cut_thickness.unwrap_or(0.5 * h);
     check_finite_positive("trailing_edge_cut_thickness", tau)?;
-    for (field, poly) in [("upper", &spec.upper), ("lower", &spec.lower)] {
+    for (field, poly) in [
+        ("upper", &spec.geometry.upper),
+        ("lower", &spec.geometry.lower),
+    ] {
         if poly.len() < 3 {
             return Err(MeshError::invalid(
                 field,
@@ -249,7 +241,7 @@ pub fn validate_spec(spec: &SectionSpec) -> Result<CheckedSpec<'_>> {
             ));
         }
     }
-    let (u0, l0) = (spec.upper[0], spec.lower[0]);
+    let (u0, l0) = (spec.geometry.upper[0], spec.geometry.lower[0]);
     if dist(u0, l0) > 1e-6 {
         return Err(MeshError::invalid(
             "upper[0] / lower[0]",

@@ -33,9 +33,9 @@ pub fn core_stations(prof: &Profile, spec: &CheckedSpec<'_>) -> Result<CoreStati
     let tau = spec.cut_thickness();
     let spec = spec.spec();
     let (c, rf, split) = (
-        spec.chord,
-        spec.reference_chord_fraction,
-        spec.core_split_chord_fraction,
+        spec.geometry.chord,
+        spec.geometry.reference_chord_fraction,
+        spec.geometry.core_split_chord_fraction,
     );
     let y_ile = prof.inner(prof.s_ile)[0];
 

@@ -10,7 +10,7 @@ mod test_airfoils;
 #[allow(unused_imports)]
 pub use test_airfoils::{naca, naca_thickness, profile_area};
 
-use fe_mesh::SectionSpec;
+use fe_mesh::{SectionGeometry, SectionSpec};
 
 /// The Bo 105-like section of the fe-mesh tests: NACA 0012 (`cambered` false) or NACA 23012
 /// (true) with 161 cosine-spaced stations per side, open trailing edge, chord 0.27 m, reference
@@ -19,13 +19,15 @@ use fe_mesh::SectionSpec;
 pub fn spec(cambered: bool, contour: usize, core: usize) -> SectionSpec {
     let (upper, lower) = naca(160, cambered, false);
     SectionSpec {
-        upper,
-        lower,
-        chord: bo105::CHORD_M,
-        reference_chord_fraction: bo105::REFERENCE_CHORD_FRACTION,
-        shell_thickness: bo105::SHELL_THICKNESS_M,
-        core_split_chord_fraction: bo105::CORE_SPLIT_CHORD_FRACTION,
-        trailing_edge_cut_thickness: None,
+        geometry: SectionGeometry {
+            upper,
+            lower,
+            chord: bo105::CHORD_M,
+            reference_chord_fraction: bo105::REFERENCE_CHORD_FRACTION,
+            shell_thickness: bo105::SHELL_THICKNESS_M,
+            core_split_chord_fraction: bo105::CORE_SPLIT_CHORD_FRACTION,
+            trailing_edge_cut_thickness: None,
+        },
         shell_layers: 1,
         contour,
         core_thickness: core,
