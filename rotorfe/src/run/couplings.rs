@@ -54,11 +54,15 @@ pub(super) fn coupling_study(
     section: &section::SectionAnalysis,
     coupled: &[&ModalModel],
 ) -> Result<CouplingStudy, RotorfeError> {
-    let root_section = study::couplings::section_couplings(&cfg.root_section()?, "section")?;
     let stations = if cfg.blade.stations.is_empty() {
         Vec::new()
     } else {
         study::couplings::station_couplings(cfg)?
+    };
+    // A blade by stations has its root section's terms as the first station's.
+    let root_section = match stations.first() {
+        Some(root) => root.couplings,
+        None => study::couplings::section_couplings(&cfg.root_section()?, "section")?,
     };
     let beam = pipeline::blade_beam_with(cfg, section, ElasticCouplings::Removed)?;
     let speeds: Vec<f64> = coupled.iter().map(|m| m.rotor_speed_rad_s).collect();
